@@ -1,0 +1,8 @@
+file(GLOB RIGC_BACKEND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(RIGC_BACKEND_SOURCES)
+  add_library(rigc_backend STATIC ${RIGC_BACKEND_SOURCES})
+  target_link_libraries(rigc_backend PUBLIC rigc_ir rigc_runtime PRIVATE nlohmann_json::nlohmann_json)
+else()
+  add_library(rigc_backend INTERFACE)
+  target_link_libraries(rigc_backend INTERFACE rigc_ir)
+endif()

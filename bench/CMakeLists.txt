@@ -1,0 +1,6 @@
+find_package(benchmark QUIET)
+file(GLOB RIGC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(benchmark_FOUND AND RIGC_BENCH_SOURCES)
+  add_executable(rigc-bench ${RIGC_BENCH_SOURCES})
+  target_link_libraries(rigc-bench PRIVATE rigc_frontend rigc_passes rigc_backend rigc_runtime benchmark::benchmark)
+endif()

@@ -1,0 +1,104 @@
+//===- AST.h - syntax tree of a Maya expression --------------------------===//
+//
+// Both readers (XML export and Expression Editor text) produce the same tree:
+// an Expression with its plug tables, whose statements read `.I[n]` inputs and
+// assign `.O[n]` outputs. The Expression Editor reader resolves `Node.attr`
+// names into those tables; PlugRef nodes survive only until it does.
+//
+// Every node carries the SourceLoc of its first token.
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include "support/Diagnostics.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rigc::ast {
+
+enum class UnaryOp { Neg, Plus, Not };
+enum class BinaryOp { Mul, Div, Rem, Add, Sub, Lt, Le, Gt, Ge, Eq, Ne, And, Or };
+
+const char *spelling(UnaryOp op);
+const char *spelling(BinaryOp op);
+
+struct Expr;
+using ExprPtr = std::unique_ptr<Expr>;
+
+struct Expr {
+  enum class Kind {
+    Number,   ///< 3, 2.5, .5, 1e-3; isInt when written without '.' or exponent
+    Input,    ///< .I[index]
+    Output,   ///< .O[index] read as a value (an error the checker reports)
+    Plug,     ///< Node.attr (Expression Editor form, before resolution)
+    Local,    ///< $name
+    Unary,
+    Binary,
+    Ternary,  ///< cond ? a : b
+    Call,     ///< name(args)
+  };
+  Kind kind;
+  SourceLoc loc;
+  double number = 0;          ///< Number
+  bool isInt = false;         ///< Number: MEL int literal
+  unsigned index = 0;         ///< Input / Output
+  std::string name;           ///< Plug: "Node.attr"; Local: "$x"; Call: "clamp"
+  UnaryOp unaryOp = UnaryOp::Neg;
+  BinaryOp binaryOp = BinaryOp::Add;
+  std::vector<ExprPtr> operands; ///< Unary: 1, Binary: 2, Ternary: 3, Call: args
+
+  explicit Expr(Kind k, SourceLoc l = {}) : kind(k), loc(l) {}
+};
+
+struct Stmt;
+using StmtPtr = std::unique_ptr<Stmt>;
+
+enum class LocalType { Float, Int };
+
+struct Stmt {
+  enum class Kind {
+    Assign,   ///< target = value;
+    Decl,     ///< float $x [= value];  int $x [= value];
+    If,       ///< if (cond) then [else otherwise]
+    Block,    ///< { body }
+    Empty,    ///< ;
+  };
+  enum class Target { Output, Plug, Local };
+  Kind kind;
+  SourceLoc loc;
+  // Assign
+  Target target = Target::Output;
+  unsigned outputIndex = 0;   ///< Target::Output
+  std::string targetName;     ///< Target::Plug "Node.attr", Target::Local "$x"
+  SourceLoc targetLoc;
+  ExprPtr value;              ///< Assign, Decl (may be null for Decl)
+  // Decl
+  LocalType declType = LocalType::Float;
+  // If
+  ExprPtr cond;
+  StmtPtr then;
+  StmtPtr otherwise;          ///< may be null
+  // Block
+  std::vector<StmtPtr> body;
+
+  explicit Stmt(Kind k, SourceLoc l = {}) : kind(k), loc(l) {}
+};
+
+/// One Maya expression node.
+struct Expression {
+  std::string name;                 ///< id, file stem or the first output plug
+  SourceLoc loc;                    ///< start of its text
+  uint32_t fileId = 0;              ///< buffer holding its text
+  std::string text;                 ///< the expression text as written
+  std::vector<std::string> inputs;  ///< plug read by .I[n] ("" if unknown)
+  std::vector<std::string> outputs; ///< plug written by .O[n] ("" if unknown)
+  std::vector<double> init;         ///< initial value of .O[n]
+  std::vector<StmtPtr> body;
+};
+
+/// Prints the tree in an indented, readable form (`rigc compile --emit=ast`).
+std::string print(const Expression &e);
+
+} // namespace rigc::ast

@@ -1,0 +1,50 @@
+//===- Frontend.h - from files to AST to IR ---------------------------------===//
+//
+// The readers turn each supported input into ast::Expression values; lowering
+// turns one Expression into one ir::Function (if-conversion, locals, MEL int
+// typing). All errors go through the DiagnosticEngine, clang style.
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include "frontend/AST.h"
+#include "ir/IR.h"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rigc::frontend {
+
+/// Reads one file, choosing the reader by extension (.xml, .expr). Appends
+/// its expressions to `out`. Returns false after diagnosing any error.
+bool readFile(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
+              std::vector<ast::Expression> &out);
+
+/// XML export: <expression ixp=".." o0=".." i0=".." init=".." id=".."/> anywhere.
+bool readXmlBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
+                   std::vector<ast::Expression> &out);
+
+/// Expression Editor text with named plugs (`Node.attr`): every assigned plug
+/// becomes an output, every other plug an input, numbered by first appearance.
+/// `name` names the expression (the tools pass the file stem).
+bool readExprBuffer(uint32_t fileId, const std::string &name, SourceManager &sm,
+                    DiagnosticEngine &diag, std::vector<ast::Expression> &out);
+
+/// Parses internal-form text (`.I[n]`, `.O[n]`): the whole of buffer `fileId`.
+/// Input and output tables are sized from the highest index used; plug names
+/// are left empty and init values 0.
+bool parseInternal(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
+                   ast::Expression &out);
+
+/// Lowers one expression to IR. Reports reading an unassigned local, int
+/// divisions that drop a remainder (warning), and other semantic errors.
+bool lowerToIR(const ast::Expression &e, DiagnosticEngine &diag, ir::Function &out);
+
+/// For tests and corpora: parse and lower internal-form text into a module of
+/// one function named `name`. On failure returns false and, if `errors` is
+/// given, the diagnostics text.
+bool compileInternalText(std::string_view text, ir::Module &out, std::string *errors = nullptr,
+                         const std::string &name = "expr");
+
+} // namespace rigc::frontend

@@ -1,0 +1,114 @@
+//===- IR.h - rigc's SSA-like intermediate representation ----------------===//
+//
+// A Module holds one Function per Maya expression node. A Function is a
+// straight-line list of instructions in SSA form: each instruction defines one
+// float32 value, named by its position in `body` (a ValueId), and refers to
+// earlier values only. There are no mutable variables and no control flow:
+// the frontend if-converts every branch, so each output is a `select` tree
+// over its branch values. `outputs[k].value` is the value assigned to `.O[k]`;
+// an output never assigned on some path carries its init value there.
+//
+// Passes usually rebuild a function rather than edit it in place: see
+// FunctionBuilder, which hands out ValueIds in definition order.
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include "support/Diagnostics.h"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rigc::ir {
+
+enum class Op : uint8_t {
+#define IR_OP(ENUM, MNEMONIC, ARITY, KIND) ENUM,
+#include "ir/Ops.def"
+};
+
+enum class OpKind : uint8_t { Leaf, Arith, Compare, Logic, Select, Builtin };
+
+constexpr unsigned kNumOps = 0
+#define IR_OP(ENUM, MNEMONIC, ARITY, KIND) +1
+#include "ir/Ops.def"
+    ;
+
+struct OpInfo {
+  Op op;
+  const char *mnemonic;
+  unsigned arity;
+  OpKind kind;
+};
+
+const OpInfo &opInfo(Op op);
+inline const char *mnemonic(Op op) { return opInfo(op).mnemonic; }
+inline unsigned arity(Op op) { return opInfo(op).arity; }
+/// Looks an op up by its textual mnemonic; false when there is none.
+bool lookupOp(std::string_view mnemonic, Op &out);
+/// The op a Maya built-in call `name(...)` lowers to; false when unknown.
+bool lookupBuiltin(std::string_view name, Op &out);
+/// Ops whose result does not depend on operand order.
+bool isCommutative(Op op);
+
+using ValueId = uint32_t;
+constexpr ValueId kNoValue = ~0u;
+
+struct Instr {
+  Op op = Op::Const;
+  float imm = 0.0f;        ///< Const: the value
+  uint32_t index = 0;      ///< Input: the input index (.I[index])
+  std::vector<ValueId> operands;
+  SourceLoc loc;           ///< where the frontend built it from, if known
+};
+
+struct InputDecl {
+  std::string plug;        ///< e.g. "RightShoulder.rotateY"; may be empty
+};
+
+struct OutputDecl {
+  std::string plug;        ///< e.g. "RightBack_AUTO.rotateX"; may be empty
+  float init = 0.0f;       ///< value when the expression does not assign it
+  ValueId value = kNoValue;
+};
+
+struct Function {
+  std::string name;                 ///< unique in its module, e.g. "RightBack_AUTO_rotateX"
+  std::vector<InputDecl> inputs;    ///< .I[0] .. .I[n-1]
+  std::vector<OutputDecl> outputs;  ///< .O[0] .. .O[m-1]
+  std::vector<Instr> body;
+  SourceLoc loc;                    ///< the expression's start in its source
+  std::string source;               ///< the expression text as written (for emitters)
+
+  const Instr &at(ValueId v) const { return body[v]; }
+  /// Instructions (not counting input/const leaves): the "instructions per
+  /// expression" figure of the seed talk.
+  unsigned countOperations() const;
+};
+
+struct Module {
+  std::vector<Function> functions;
+};
+
+/// Appends instructions to a function, handing out ValueIds.
+class FunctionBuilder {
+public:
+  explicit FunctionBuilder(Function &f) : f_(f) {}
+  ValueId constant(float v, SourceLoc loc = {});
+  ValueId input(uint32_t index, SourceLoc loc = {});
+  ValueId op(Op op, std::vector<ValueId> operands, SourceLoc loc = {});
+  Function &function() { return f_; }
+
+private:
+  Function &f_;
+};
+
+/// Structural equality of two values of one function: same op, same
+/// immediates, structurally equal operands. Constants compare by bits.
+bool structurallyEqual(const Function &f, ValueId a, ValueId b);
+
+/// Makes a name usable as an IR function name: [A-Za-z0-9_] only.
+std::string sanitizeName(std::string_view plug);
+
+} // namespace rigc::ir

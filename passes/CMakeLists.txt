@@ -1,0 +1,8 @@
+file(GLOB RIGC_PASSES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(RIGC_PASSES_SOURCES)
+  add_library(rigc_passes STATIC ${RIGC_PASSES_SOURCES})
+  target_link_libraries(rigc_passes PUBLIC rigc_ir)
+else()
+  add_library(rigc_passes INTERFACE)
+  target_link_libraries(rigc_passes INTERFACE rigc_ir)
+endif()

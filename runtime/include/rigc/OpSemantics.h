@@ -1,0 +1,103 @@
+//===- OpSemantics.h - the float32 meaning of every rigc operation --------===//
+//
+// One definition of each operation, shared by the compiler's reference
+// interpreter and constant folder and by the runtime VM, so that all of them
+// compute the same bits. Everything here is float32 and header-only; it
+// depends on nothing but <cmath>.
+//
+// Comparisons and logic return 1.0f or 0.0f. A condition is true when it is
+// not equal to 0 (so NaN is true, as in C).
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include <cmath>
+
+namespace rigc::sem {
+
+constexpr float kPi = 3.14159265358979323846f;
+constexpr float kDegPerRad = 57.295779513082320876f;
+constexpr float kRadPerDeg = 0.017453292519943295769f;
+
+inline float b2f(bool b) { return b ? 1.0f : 0.0f; }
+inline bool truthy(float x) { return x != 0.0f; }
+
+inline float add(float a, float b) { return a + b; }
+inline float sub(float a, float b) { return a - b; }
+inline float mul(float a, float b) { return a * b; }
+inline float div(float a, float b) { return a / b; }
+inline float idiv(float a, float b) { return std::trunc(a / b); }
+inline float rem(float a, float b) { return std::fmod(a, b); }
+inline float neg(float a) { return -a; }
+// madd and friends round once per operation (no contraction into an FMA), so
+// that they match add(mul(a, b), c) bit for bit.
+inline float madd(float a, float b, float c) { float p = a * b; return p + c; }
+inline float msub(float a, float b, float c) { float p = a * b; return p - c; }
+inline float nmsub(float a, float b, float c) { float p = a * b; return c - p; }
+
+inline float cmpeq(float a, float b) { return b2f(a == b); }
+inline float cmpne(float a, float b) { return b2f(a != b); }
+inline float cmpgt(float a, float b) { return b2f(a > b); }
+inline float cmpgte(float a, float b) { return b2f(a >= b); }
+inline float cmplt(float a, float b) { return b2f(a < b); }
+inline float cmplte(float a, float b) { return b2f(a <= b); }
+
+inline float land(float a, float b) { return b2f(truthy(a) && truthy(b)); }
+inline float lor(float a, float b) { return b2f(truthy(a) || truthy(b)); }
+inline float lnot(float a) { return b2f(!truthy(a)); }
+inline float select(float c, float a, float b) { return truthy(c) ? a : b; }
+
+inline float abs(float x) { return std::fabs(x); }
+inline float sign(float x) { return x > 0.0f ? 1.0f : (x < 0.0f ? -1.0f : 0.0f); }
+inline float min(float a, float b) { return a < b ? a : b; }
+inline float max(float a, float b) { return a > b ? a : b; }
+/// Maya: clamp(min, max, value).
+inline float clamp(float lo, float hi, float v) { return v < lo ? lo : (v > hi ? hi : v); }
+/// Maya: linstep(start, end, param).
+inline float linstep(float s, float e, float p) {
+  if (p < s) return 0.0f;
+  if (p > e) return 1.0f;
+  return (p - s) / (e - s);
+}
+/// Maya: smoothstep(start, end, param) = t*t*(3 - 2t) with t = linstep.
+inline float smoothstep(float s, float e, float p) {
+  float t = linstep(s, e, p);
+  return t * t * (3.0f - 2.0f * t);
+}
+/// Maya: hermite(start, end, tan1, tan2, param), unscaled tangents.
+inline float hermite(float s, float e, float t1, float t2, float u) {
+  float u2 = u * u, u3 = u2 * u;
+  float h00 = 2.0f * u3 - 3.0f * u2 + 1.0f;
+  float h10 = u3 - 2.0f * u2 + u;
+  float h01 = -2.0f * u3 + 3.0f * u2;
+  float h11 = u3 - u2;
+  return h00 * s + h10 * t1 + h01 * e + h11 * t2;
+}
+inline float sin(float x) { return std::sin(x); }
+inline float cos(float x) { return std::cos(x); }
+inline float tan(float x) { return std::tan(x); }
+inline float sind(float x) { return std::sin(x * kRadPerDeg); }
+inline float cosd(float x) { return std::cos(x * kRadPerDeg); }
+inline float tand(float x) { return std::tan(x * kRadPerDeg); }
+inline float asin(float x) { return std::asin(x); }
+inline float acos(float x) { return std::acos(x); }
+inline float atan(float x) { return std::atan(x); }
+inline float asind(float x) { return std::asin(x) * kDegPerRad; }
+inline float acosd(float x) { return std::acos(x) * kDegPerRad; }
+inline float atand(float x) { return std::atan(x) * kDegPerRad; }
+inline float atan2(float y, float x) { return std::atan2(y, x); }
+inline float atan2d(float y, float x) { return std::atan2(y, x) * kDegPerRad; }
+inline float hypot(float a, float b) { return std::hypot(a, b); }
+inline float sqrt(float x) { return std::sqrt(x); }
+inline float pow(float b, float e) { return std::pow(b, e); }
+inline float exp(float x) { return std::exp(x); }
+inline float log(float x) { return std::log(x); }
+inline float log10(float x) { return std::log10(x); }
+inline float floor(float x) { return std::floor(x); }
+inline float ceil(float x) { return std::ceil(x); }
+inline float round(float x) { return std::round(x); }
+inline float trunc(float x) { return std::trunc(x); }
+inline float deg_to_rad(float x) { return x * kRadPerDeg; }
+inline float rad_to_deg(float x) { return x * kDegPerRad; }
+
+} // namespace rigc::sem

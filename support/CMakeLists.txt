@@ -1,0 +1,1 @@
+add_library(rigc_support STATIC Diagnostics.cpp)

@@ -1,0 +1,22 @@
+# lit configuration for rigc. Test files: .expr .xml .rir .ma .json .test
+import os
+import lit.formats
+
+config.name = "rigc"
+config.test_format = lit.formats.ShTest(execute_external=False)
+config.suffixes = [".expr", ".xml", ".rir", ".ma", ".test"]
+config.excludes = ["Inputs", "unit", "CMakeLists.txt", "lit.cfg.py", "lit.site.cfg.py.in"]
+config.test_source_root = os.path.dirname(__file__)
+config.test_exec_root = os.path.join(config.rigc_obj_root, "test")
+
+config.environment["PATH"] = os.pathsep.join(
+    [config.rigc_tools_dir, config.llvm_tools_dir, config.environment.get("PATH", "")])
+config.substitutions.append(("%rigc", os.path.join(config.rigc_tools_dir, "rigc")))
+config.substitutions.append(("%cxx", config.cxx_compiler))
+config.substitutions.append(("%srcroot", config.rigc_src_root))
+config.substitutions.append(("%python", "python3"))
+
+# The optional suites read ../shared/corpus; they are skipped where it is absent.
+if os.path.isdir(os.path.join(config.shared_dir, "corpus")):
+    config.available_features.add("shared-corpus")
+    config.substitutions.append(("%shared", os.path.realpath(config.shared_dir)))

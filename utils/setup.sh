@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs, from Debian packages, whatever this machine lacks to build and test rigc.
+# Safe to run again: packages already present are left alone.
+set -euo pipefail
+packages=(cmake ninja-build g++ clang libcli11-dev nlohmann-json3-dev libtinyxml2-dev
+          googletest libgtest-dev libbenchmark-dev llvm-14-tools python3)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
