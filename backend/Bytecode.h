@@ -1,0 +1,37 @@
+//===- Bytecode.h - the seed talk's node encoding, and the .rigb file -------===//
+//
+// One byte per node, node type in the high nibble, argument in the low nibble,
+// prefix order; per-expression table of unique constants numbered by first
+// appearance in that walk. The opcode table (backend/Opcodes.def, shared with
+// the runtime) and docs/bytecode.md define every byte.
+//
+// A bytecode *expression* is one output tree: a Function with several outputs
+// becomes several records, each with its output plug, the plugs its inputs
+// read, its init value, constants and code.
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include "ir/IR.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rigc::backend {
+
+/// One output tree in the seed's encoding.
+struct EncodedExpression {
+  std::string outputPlug;
+  std::vector<std::string> inputPlugs;  ///< local input index -> plug (the i0, i1, ... of the record)
+  float init = 0.0f;
+  std::vector<float> constants;         ///< .c[k], numbered by first appearance in prefix order
+  std::vector<uint8_t> code;            ///< prefix-order node bytes
+};
+
+/// Encodes output `outputIndex` of `f`. Returns false and sets `error` when the
+/// tree cannot be encoded (it names the limit that was hit).
+bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression &out,
+                  std::string &error);
+
+} // namespace rigc::backend
