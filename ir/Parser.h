@@ -11,9 +11,17 @@
 
 #include "ir/IR.h"
 
+#include <string>
+
 namespace rigc::ir {
 
 /// Parses the whole buffer `fileId`. Returns false (after diagnosing) on error.
 bool parseModule(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &diag, Module &out);
+
+/// Convenience for tests and tools: parses `text` as a buffer named
+/// `bufferName`; the rendered diagnostics (empty on success) go to `diagnostics`.
+/// The SourceLocs in `out` refer to a SourceManager that no longer exists.
+bool parseModuleText(const std::string &text, Module &out, std::string &diagnostics,
+                     const std::string &bufferName = "<ir>");
 
 } // namespace rigc::ir

@@ -68,6 +68,18 @@ std::string_view SourceManager::lineText(uint32_t fileId, uint32_t line) const {
   return std::string_view(b.text).substr(start, end - start);
 }
 
+SourceLoc SourceManager::locForOffset(uint32_t fileId, size_t offset) const {
+  if (fileId == 0 || fileId > buffers_.size())
+    return {};
+  const Buffer &b = buffers_[fileId - 1];
+  offset = std::min(offset, b.text.size());
+  // The last line start not after `offset`.
+  auto it = std::upper_bound(b.lineStarts.begin(), b.lineStarts.end(), offset);
+  size_t line = static_cast<size_t>(it - b.lineStarts.begin());
+  size_t column = offset - b.lineStarts[line - 1] + 1;
+  return SourceLoc{fileId, static_cast<uint32_t>(line), static_cast<uint32_t>(column)};
+}
+
 static const char *severityName(Severity s) {
   switch (s) {
   case Severity::Error: return "error";
@@ -101,7 +113,7 @@ void DiagnosticEngine::report(Severity sev, SourceLoc loc, const std::string &me
   for (uint32_t c = 1; c < loc.column && c - 1 < line.size(); ++c)
     caret += line[c - 1] == '\t' ? '\t' : ' ';
   caret += '^';
-  for (unsigned i = 1; i < length; ++i)
+  for (unsigned i = 1; i < length && loc.column - 1 + i < line.size(); ++i)
     caret += '~';
   os_ << line << "\n" << caret << "\n";
 }

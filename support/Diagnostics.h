@@ -43,6 +43,9 @@ public:
   const std::string &text(uint32_t fileId) const;
   /// The text of a 1-based line, without its line terminator.
   std::string_view lineText(uint32_t fileId, uint32_t line) const;
+  /// The line:column of a byte offset into buffer `fileId` (columns count
+  /// bytes, 1-based). Offsets past the end map to the end of the buffer.
+  SourceLoc locForOffset(uint32_t fileId, size_t offset) const;
 
 private:
   struct Buffer {
@@ -59,7 +62,8 @@ class DiagnosticEngine {
 public:
   DiagnosticEngine(const SourceManager &sm, std::ostream &os) : sm_(sm), os_(os) {}
 
-  /// `length` > 1 underlines that many columns with '~' after the caret.
+  /// `length` > 1 underlines that many columns with '~' after the caret
+  /// (clipped at the end of the line).
   void report(Severity sev, SourceLoc loc, const std::string &message, unsigned length = 1);
   void error(SourceLoc loc, const std::string &message, unsigned length = 1) {
     report(Severity::Error, loc, message, length);

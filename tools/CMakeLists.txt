@@ -1,0 +1,5 @@
+file(GLOB RIGC_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(rigc ${RIGC_TOOL_SOURCES})
+target_link_libraries(rigc PRIVATE rigc_frontend rigc_passes rigc_backend rigc_runtime
+                      CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(rigc PRIVATE RIGC_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,81 @@
+//===- OptCommand.cpp - rigc opt: passes over textual IR ----------------------===//
+//
+// Like LLVM's opt: reads textual IR, verifies it, runs exactly the passes it
+// is given (none by default) and prints the result. Every dump flag of the
+// pass manager works here, so a pass can be studied on a hand-written case.
+//
+//===----------------------------------------------------------------------===//
+#include "tools/Commands.h"
+
+#include "ir/Parser.h"
+#include "ir/Printer.h"
+#include "ir/Verifier.h"
+#if __has_include("tools/PassOptions.h")
+#include "tools/PassOptions.h"
+#define RIGC_HAVE_PASSES 1
+#endif
+#include "tools/ToolSupport.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace rigc::tools {
+
+namespace {
+struct OptOptions {
+  std::string input;
+  std::string output = "-";
+  bool printPasses = false;
+#ifdef RIGC_HAVE_PASSES
+  PassFlags passes;
+#endif
+};
+} // namespace
+
+static int runOpt(const OptOptions &o) {
+  if (o.printPasses) {
+#ifdef RIGC_HAVE_PASSES
+    printPassList(std::cout);
+#endif
+    return 0;
+  }
+  if (o.input.empty()) {
+    std::cerr << "rigc opt: error: no input file (give FILE.rir, or --print-passes)\n";
+    return 2;
+  }
+  SourceManager sm;
+  DiagnosticEngine diag(sm, std::cerr);
+  std::string error;
+  uint32_t id = sm.addFile(o.input, error);
+  if (id == 0) {
+    diag.errorInFile(o.input, error);
+    return 1;
+  }
+  ir::Module module;
+  if (!ir::parseModule(id, sm, diag, module) || !ir::verify(module, diag))
+    return 1;
+#ifdef RIGC_HAVE_PASSES
+  if (!runPasses(module, o.passes, diag, std::cerr))
+    return 1;
+#endif
+  if (diag.errorCount() != 0)
+    return 1;
+  return writeOutput(o.output, ir::print(module), diag) ? 0 : 1;
+}
+
+void addOptCommand(CLI::App &app, int &exitCode) {
+  auto opts = std::make_shared<OptOptions>();
+  CLI::App *cmd = app.add_subcommand(
+      "opt", "Parse and verify textual IR, run the passes given (none by default), print it");
+  cmd->add_option("file", opts->input, "Textual IR file (.rir)");
+  cmd->add_option("-o,--output", opts->output, "Output file (default: stdout)");
+  cmd->add_flag("--print-passes", opts->printPasses, "List every pass with its description");
+#ifdef RIGC_HAVE_PASSES
+  addPassFlags(*cmd, opts->passes, /*withOptLevels=*/false);
+#endif
+  cmd->callback([opts, &exitCode] { exitCode = runOpt(*opts); });
+}
+
+} // namespace rigc::tools

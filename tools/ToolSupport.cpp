@@ -1,0 +1,153 @@
+#include "tools/ToolSupport.h"
+
+#include "frontend/Frontend.h"
+#include "ir/Printer.h"
+#include "ir/Verifier.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace rigc::tools {
+
+bool loadExpressionFiles(const std::vector<std::string> &paths, SourceManager &sm,
+                         DiagnosticEngine &diag, ir::Module &module) {
+  std::vector<ast::Expression> expressions;
+  bool ok = true;
+  for (const std::string &path : paths)
+    ok &= frontend::readFile(path, sm, diag, expressions);
+  if (!ok || diag.errorCount() != 0)
+    return false;
+  std::set<std::string> used;
+  for (const ast::Expression &e : expressions) {
+    ir::Function f;
+    if (!frontend::lowerToIR(e, diag, f)) {
+      ok = false;
+      continue;
+    }
+    // Names must be unique across files too: the IR and every emitter key on them.
+    std::string base = f.name.empty() ? std::string("expr") : f.name;
+    std::string name = base;
+    for (unsigned n = 2; used.count(name); ++n)
+      name = base + "_" + std::to_string(n);
+    used.insert(name);
+    f.name = name;
+    module.functions.push_back(std::move(f));
+  }
+  if (!ok || diag.errorCount() != 0)
+    return false;
+  return ir::verify(module, diag);
+}
+
+bool writeOutput(const std::string &path, const std::string &data, DiagnosticEngine &diag) {
+  if (path.empty() || path == "-") {
+    std::cout << data;
+    std::cout.flush();
+    return static_cast<bool>(std::cout);
+  }
+  std::string tmp = path + ".tmp-rigc";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      diag.errorInFile(path, "cannot open output file for writing");
+      return false;
+    }
+    out.write(data.data(), static_cast<std::streamsize>(data.size()));
+    if (!out) {
+      out.close();
+      std::remove(tmp.c_str());
+      diag.errorInFile(path, "cannot write output file");
+      return false;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    diag.errorInFile(path, "cannot write output file: " + ec.message());
+    return false;
+  }
+  return true;
+}
+
+/// 1-based line and column of a byte offset.
+static SourceLoc locationOf(uint32_t fileId, const std::string &text, size_t offset) {
+  SourceLoc loc{fileId, 1, 1};
+  for (size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++loc.line;
+      loc.column = 1;
+    } else {
+      ++loc.column;
+    }
+  }
+  return loc;
+}
+
+bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
+                     std::map<std::string, float> &values) {
+  std::string error;
+  uint32_t id = sm.addFile(path, error);
+  if (id == 0) {
+    diag.errorInFile(path, error);
+    return false;
+  }
+  const std::string &text = sm.text(id);
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error &e) {
+    // e.byte is 1-based and points just past the offending character.
+    size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+    std::string msg = e.what();
+    if (auto pos = msg.find("syntax error"); pos != std::string::npos)
+      msg = msg.substr(pos);
+    diag.error(locationOf(id, text, offset), "invalid JSON: " + msg);
+    return false;
+  }
+  if (!doc.is_object()) {
+    diag.error(locationOf(id, text, text.find_first_not_of(" \t\r\n\xEF\xBB\xBF")),
+               "expected a JSON object mapping plug names to numbers");
+    return false;
+  }
+  bool ok = true;
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    if (!it.value().is_number()) {
+      // nlohmann keeps no positions; find the key's first occurrence instead.
+      size_t at = text.find("\"" + it.key() + "\"");
+      SourceLoc loc = at == std::string::npos ? SourceLoc{id, 0, 0} : locationOf(id, text, at);
+      diag.error(loc, "value of '" + it.key() + "' must be a number, not " +
+                          std::string(it.value().type_name()),
+                 static_cast<unsigned>(it.key().size() + 2));
+      ok = false;
+      continue;
+    }
+    values[it.key()] = it.value().get<float>();
+  }
+  return ok;
+}
+
+std::string formatOutputValues(const std::map<std::string, float> &values) {
+  std::ostringstream os;
+  os << "{";
+  bool first = true;
+  for (const auto &[plug, value] : values) {
+    os << (first ? "\n" : ",\n") << "  " << nlohmann::json(plug).dump() << ": ";
+    // JSON has no NaN or infinity; null says "no number" without lying.
+    if (std::isfinite(value))
+      os << ir::formatFloat(value);
+    else
+      os << "null";
+    first = false;
+  }
+  os << (first ? "}\n" : "\n}\n");
+  return os.str();
+}
+
+} // namespace rigc::tools

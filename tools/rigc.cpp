@@ -1,0 +1,46 @@
+//===- rigc.cpp - the rigc command ------------------------------------------===//
+//
+//   rigc compile FILE...     expressions -> bytecode, C++, IR, JSON, Graphviz
+//   rigc opt FILE.rir        run passes over textual IR, like LLVM's opt
+//   rigc eval FILE...        evaluate a rig on plug values
+//   rigc disasm FILE.rigb    compiled rig as readable text
+//
+// Exit codes: 0 success, 1 input errors (diagnosed on stderr), 2 usage errors.
+//
+//===----------------------------------------------------------------------===//
+#include "tools/Commands.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#ifndef RIGC_VERSION
+#define RIGC_VERSION "0.0.0"
+#endif
+
+int main(int argc, char **argv) {
+  CLI::App app{"rigc: compiles Maya rig expressions into compact bytecode or C++ for a game "
+               "engine's runtime"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("rigc ") + RIGC_VERSION);
+  int exitCode = 0;
+  rigc::tools::addCompileCommand(app, exitCode);
+  rigc::tools::addOptCommand(app, exitCode);
+  rigc::tools::addEvalCommand(app, exitCode);
+#if __has_include("tools/DisasmCommand.cpp")
+  rigc::tools::addDisasmCommand(app, exitCode);
+#endif
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp &e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp &e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion &e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError &e) {
+    app.exit(e);
+    return 2;
+  }
+  return exitCode;
+}
