@@ -1,6 +1,8 @@
 #include "ir/IR.h"
 
+#include <algorithm>
 #include <cctype>
+#include <map>
 #include <cstring>
 
 namespace rigc::ir {
@@ -91,20 +93,54 @@ ValueId FunctionBuilder::op(Op op, std::vector<ValueId> operands, SourceLoc loc)
 }
 
 bool structurallyEqual(const Function &f, ValueId a, ValueId b) {
+  // Hash-consing instead of recursion: recursing on operand pairs revisits
+  // shared subtrees once per path, which is exponential on a DAG such as
+  // x1 = x0*x0, x2 = x1*x1, ... Instead give every value reachable from a or b
+  // a class number, equal exactly when the values are structurally equal, in
+  // one forward sweep (operands precede their users, so their classes exist).
   if (a == b)
     return true;
-  const Instr &x = f.body[a];
-  const Instr &y = f.body[b];
-  if (x.op != y.op || x.operands.size() != y.operands.size())
+  if (a >= f.body.size() || b >= f.body.size())
     return false;
-  if (x.op == Op::Const)
-    return std::memcmp(&x.imm, &y.imm, sizeof(float)) == 0;
-  if (x.op == Op::Input)
-    return x.index == y.index;
-  for (size_t i = 0; i < x.operands.size(); ++i)
-    if (!structurallyEqual(f, x.operands[i], y.operands[i]))
-      return false;
-  return true;
+  const ValueId top = std::max(a, b);
+  std::vector<char> reachable(top + 1, 0);
+  reachable[a] = reachable[b] = 1;
+  for (ValueId v = top + 1; v-- > 0;)
+    if (reachable[v])
+      for (ValueId operand : f.body[v].operands)
+        if (operand < v)
+          reachable[operand] = 1;
+  constexpr uint32_t kUnique = ~0u; // malformed: equal to nothing but itself
+  std::vector<uint32_t> klass(top + 1, kUnique);
+  std::map<std::vector<uint32_t>, uint32_t> classes;
+  uint32_t nextUnique = 0;
+  for (ValueId v = 0; v <= top; ++v) {
+    if (!reachable[v])
+      continue;
+    const Instr &in = f.body[v];
+    // Key: op, the immediate that matters for it, then the operands' classes.
+    std::vector<uint32_t> key{static_cast<uint32_t>(in.op)};
+    if (in.op == Op::Const) {
+      uint32_t bits;
+      std::memcpy(&bits, &in.imm, sizeof bits);
+      key.push_back(bits);
+    } else if (in.op == Op::Input) {
+      key.push_back(in.index);
+    } else {
+      key.push_back(0);
+    }
+    bool wellFormed = true;
+    for (ValueId operand : in.operands) {
+      wellFormed = wellFormed && operand < v;
+      key.push_back(wellFormed ? klass[operand] : 0);
+    }
+    if (!wellFormed) {
+      // Distinct per value; the key prefix 0xffffffff can never be an op.
+      key.assign({kUnique, nextUnique++});
+    }
+    klass[v] = classes.emplace(std::move(key), static_cast<uint32_t>(classes.size())).first->second;
+  }
+  return klass[a] == klass[b];
 }
 
 std::string sanitizeName(std::string_view plug) {

@@ -17,7 +17,8 @@
 //===----------------------------------------------------------------------===//
 #include "ir/Parser.h"
 
-#include <cerrno>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -34,6 +35,7 @@ struct Token {
   Tok kind = Tok::Eof;
   std::string text; ///< Ident/Number: as written; Global/Value: the name; String: decoded
   SourceLoc loc;
+  bool bad = false;    ///< malformed and already diagnosed: users fail quietly
   unsigned length = 1; ///< columns, for the caret underline
 };
 
@@ -41,6 +43,48 @@ bool isIdentStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) |
 bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool isNameChar(char c) { return isIdentChar(c) || c == '.'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+/// Collects diagnostics so lexer and parser errors come out in source order
+/// (the lexer runs over the whole buffer before the parser starts).
+class Reporter {
+public:
+  void error(SourceLoc loc, std::string message, unsigned length = 1) {
+    groups_.push_back({{loc, Severity::Error, std::move(message), length}});
+  }
+  /// Attaches a note to the last error.
+  void note(SourceLoc loc, std::string message) {
+    if (!groups_.empty())
+      groups_.back().push_back({loc, Severity::Note, std::move(message), 1});
+  }
+  void flush(DiagnosticEngine &diag) {
+    std::stable_sort(groups_.begin(), groups_.end(), [](const Group &a, const Group &b) {
+      const SourceLoc &x = a.front().loc, &y = b.front().loc;
+      return x.line != y.line ? x.line < y.line : x.column < y.column;
+    });
+    // Like clang, stop listing after a screenful: past that it is noise
+    // (random bytes would otherwise give one error per byte).
+    size_t shown = std::min(groups_.size(), kMaxErrors);
+    for (size_t i = 0; i < shown; ++i)
+      for (const Entry &e : groups_[i])
+        diag.report(e.severity, e.loc, e.message, e.length);
+    if (groups_.size() > shown)
+      diag.errorInFile(diag.sources().name(groups_.front().front().loc.fileId),
+                       "too many errors (" + std::to_string(groups_.size()) + "), stopping");
+    groups_.clear();
+  }
+
+  static constexpr size_t kMaxErrors = 20;
+
+private:
+  struct Entry {
+    SourceLoc loc;
+    Severity severity;
+    std::string message;
+    unsigned length;
+  };
+  using Group = std::vector<Entry>;
+  std::vector<Group> groups_;
+};
 
 std::string describeChar(unsigned char c) {
   if (c >= 0x21 && c < 0x7f)
@@ -52,7 +96,7 @@ std::string describeChar(unsigned char c) {
 /// Splits a buffer into tokens; reports (and skips) what is not a token.
 class Lexer {
 public:
-  Lexer(uint32_t fileId, std::string_view text, DiagnosticEngine &diag)
+  Lexer(uint32_t fileId, std::string_view text, Reporter &diag)
       : fileId_(fileId), text_(text), diag_(diag) {}
 
   std::vector<Token> run() {
@@ -147,8 +191,7 @@ private:
         if (!lexString(t))
           return false;
         t.kind = Tok::Global;
-        t.loc.column -= 1;
-        t.length += 1;
+        t.length += 1; // the '@'; t.loc already points at it
         return true;
       }
       size_t n = takeWhile(isNameChar);
@@ -217,7 +260,7 @@ private:
     finish(t, Tok::Number, start);
     if (!ok) {
       diag_.error(t.loc, "invalid number '" + t.text + "'", t.length);
-      return false;
+      t.bad = true;
     }
     return true;
   }
@@ -232,7 +275,8 @@ private:
     for (;;) {
       if (atEnd() || peek() == '\n' || peek() == '\r') {
         diag_.error(open, "unterminated string");
-        return false;
+        t.bad = true;
+        break;
       }
       char c = peek();
       if (c == '"') {
@@ -271,12 +315,13 @@ private:
     }
     t.text = std::move(value);
     finish(t, Tok::String, start);
-    return ok;
+    t.bad = t.bad || !ok;
+    return true;
   }
 
   uint32_t fileId_;
   std::string_view text_;
-  DiagnosticEngine &diag_;
+  Reporter &diag_;
   size_t pos_ = 0;
   size_t lineStart_ = 0;
   uint32_t line_ = 1;
@@ -288,7 +333,7 @@ std::string plural(size_t n, const char *word) {
 
 class Parser {
 public:
-  Parser(std::vector<Token> tokens, DiagnosticEngine &diag, Module &out)
+  Parser(std::vector<Token> tokens, Reporter &diag, Module &out)
       : toks_(std::move(tokens)), diag_(diag), out_(out) {}
 
   /// module ::= {function}
@@ -317,7 +362,14 @@ private:
   static bool isKeyword(const Token &t, const char *word) {
     return t.kind == Tok::Ident && t.text == word;
   }
-  void error(const Token &t, const std::string &message) { diag_.error(t.loc, message, t.length); }
+  /// Reports a syntax error at `t`, unless it follows a malformed token whose
+  /// error already explains it (an unterminated string swallows the rest of
+  /// its line, so "expected ')'" would only be noise).
+  void error(const Token &t, const std::string &message) {
+    if (pos_ > 0 && toks_[pos_ - 1].bad && &t == &peek())
+      return;
+    diag_.error(t.loc, message, t.length);
+  }
 
   static const char *spell(Tok k) {
     switch (k) {
@@ -358,10 +410,15 @@ private:
     }
   }
 
+  /// After an error outside a body: skip past the next '}' (the end of the
+  /// broken function) or to the next 'expr', whichever comes first.
   void skipToNextFunction() {
-    take();
-    while (peek().kind != Tok::Eof && !isKeyword(peek(), "expr"))
-      take();
+    while (peek().kind != Tok::Eof) {
+      if (take().kind == Tok::RBrace)
+        return;
+      if (isKeyword(peek(), "expr"))
+        return;
+    }
   }
 
   bool atStatementStart() const {
@@ -386,6 +443,8 @@ private:
       return false;
     }
     take();
+    if (t.bad)
+      return false;
     std::string_view s = t.text;
     bool negative = !s.empty() && s[0] == '-';
     std::string_view unsignedText = (!s.empty() && (s[0] == '-' || s[0] == '+')) ? s.substr(1) : s;
@@ -412,6 +471,8 @@ private:
       return false;
     }
     take();
+    if (t.bad)
+      return false;
     uint64_t v = 0;
     for (char c : t.text) {
       if (!isDigit(c)) {
@@ -631,7 +692,7 @@ private:
 
   std::vector<Token> toks_;
   size_t pos_ = 0;
-  DiagnosticEngine &diag_;
+  Reporter &diag_;
   Module &out_;
   std::map<std::string, SourceLoc> functionNames_;
   std::unordered_map<std::string, Defined> values_;
@@ -642,9 +703,11 @@ private:
 
 bool parseModule(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &diag, Module &out) {
   unsigned errorsBefore = diag.errorCount();
-  Lexer lexer(fileId, sm.text(fileId), diag);
-  Parser parser(lexer.run(), diag, out);
+  Reporter reporter;
+  Lexer lexer(fileId, sm.text(fileId), reporter);
+  Parser parser(lexer.run(), reporter, out);
   parser.parseModule();
+  reporter.flush(diag);
   return diag.errorCount() == errorsBefore;
 }
 

@@ -67,9 +67,11 @@ std::string formatFloat(float v) {
         digits += text[i];
     while (digits.size() > 1 && digits.back() == '0')
       digits.pop_back();
-    std::string fixed = fixedLayout(digits, exp);
-    std::string sci = scientificLayout(digits, exp);
-    return (negative ? "-" : "") + (sci.size() < fixed.size() ? sci : fixed);
+    // Fixed notation where people write numbers that way (0.00001 .. 1e16,
+    // so integers never grow a dot or an exponent), scientific beyond.
+    bool fixed = exp >= -5 && exp < 16;
+    return (negative ? "-" : "") +
+           (fixed ? fixedLayout(digits, exp) : scientificLayout(digits, exp));
   }
   return "nan"; // not reached: precision 9 always returns
 }

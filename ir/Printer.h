@@ -30,7 +30,11 @@ std::string print(const Function &f);
 std::string print(const Module &m);
 void print(const Module &m, std::ostream &os);
 
-/// Shortest decimal spelling of a float32 that reads back to the same bits.
+/// Shortest decimal spelling of a float32 that reads back to the same bits:
+/// the fewest significant digits (1..9) that strtof maps back to `v`, in fixed
+/// notation when 1e-5 <= |v| < 1e16 ("70", "-12", "0.05", "0.00001") and as
+/// `d.ddde[-]X` otherwise ("1e-6", "3.4028235e38"); "inf", "-inf", "nan", "-0".
+/// Every NaN prints as "nan" (the payload is not kept).
 std::string formatFloat(float v);
 
 } // namespace rigc::ir

@@ -1,0 +1,51 @@
+//===- Rig.h - a module as one rig: plugs, dependency order, evaluation ------===//
+//
+// Each function of a module is one Maya expression node; its input and output
+// declarations name plugs ("LeftShoulder.rotateX"). An output plug that is
+// another expression's input is a connection: the writer must run first. These
+// helpers order a whole rig by those connections and evaluate it, so that the
+// interpreter, the VM and the binary exporter agree on one order.
+//
+// Plugs with an empty name take no part in connections.
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include "ir/IR.h"
+
+#include <functional>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace rigc::ir {
+
+/// Fills `order` with every function index so that each writer of a plug
+/// comes before its readers; among unconnected functions file order is kept
+/// (the smallest ready index goes first). Errors: a plug written by two
+/// expressions (or twice by one), and a dependency cycle, reported as
+/// "dependency cycle: A.tx -> B.ty -> A.tx (expressions '@f', '@g')".
+bool orderByDependency(const Module &m, std::vector<size_t> &order, DiagnosticEngine &diag);
+
+/// Plugs some expression reads but no expression writes: what the engine must
+/// supply every frame. Sorted, without duplicates.
+std::vector<std::string> externalInputs(const Module &m);
+
+/// Computes one function's outputs from its inputs (in declaration order).
+using RigFunctionEvaluator =
+    std::function<std::vector<float>(size_t fnIndex, std::span<const float> inputs)>;
+
+/// Evaluates every function in dependency order with `evaluate`. Inputs come
+/// from earlier outputs, else from `inputs`; a plug found in neither, or an
+/// input with no plug name, is an error naming the expression. `outputs` gets
+/// every named output plug's value. Returns false (after diagnosing) on error.
+bool evaluateRig(const Module &m, const std::map<std::string, float> &inputs,
+                 std::map<std::string, float> &outputs, DiagnosticEngine &diag,
+                 const RigFunctionEvaluator &evaluate);
+
+/// The same with the reference interpreter (ir/Interpreter.h).
+bool evaluateRig(const Module &m, const std::map<std::string, float> &inputs,
+                 std::map<std::string, float> &outputs, DiagnosticEngine &diag);
+
+} // namespace rigc::ir
