@@ -7,20 +7,20 @@
 // level. The suite is optional: it is skipped where ../shared is absent
 // (set RIGC_SHARED_DIR to point elsewhere), and copies none of the data.
 //
-// Tolerance: rigc evaluates in float32, the expected values were computed in
-// double. A vector passes when |got - expected| <= 1e-5 * scale + 1e-6, where
-// scale is the largest magnitude among the expected value, the inputs and the
-// literals of the expression: float32 keeps about 7 significant digits of the
-// largest quantity an expression handles, so cancellation between large terms
-// can leave an absolute error of that order and no less.
+// Tolerance: rigc evaluates in float32, the expected values are exact (double).
+// Each vector's own float32 error bound is computed from its unoptimized IR by
+// running error analysis (test/support/ErrorBound.h); a result passes when it
+// is within twice that bound (plus 1e-12 relative) of the expected value, so a
+// well-conditioned expression is held to a few ulps and one with cancellation
+// only to what float32 can deliver. Vectors whose literals or inputs lie
+// outside float32's range (1.8e308) cannot be represented by the runtime at
+// all; they are counted and reported, not compared.
 //
 //===----------------------------------------------------------------------===//
 #include "frontend/Frontend.h"
 #include "ir/Interpreter.h"
-#if __has_include("passes/PassManager.h")
-#include "passes/PassManager.h"
-#define RIGC_HAVE_PASSES 1
-#endif
+#include "test/support/ErrorBound.h"
+#include "test/support/RunPipeline.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -29,7 +29,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <iostream>
 
 namespace {
 
@@ -42,15 +42,14 @@ std::filesystem::path sharedDir() {
 struct Vector {
   std::string source, ixp;
   std::vector<float> inputs;
+  std::vector<double> exactInputs;
   double expected = 0;
-  double scale = 1;
 };
 
 std::vector<Vector> loadVectors(const std::filesystem::path &file) {
   std::vector<Vector> out;
   std::ifstream in(file);
   std::string line;
-  static const std::regex literal(R"((\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
   while (std::getline(in, line)) {
     if (line.empty())
       continue;
@@ -59,24 +58,21 @@ std::vector<Vector> loadVectors(const std::filesystem::path &file) {
     v.source = j.at("source").get<std::string>();
     v.ixp = j.at("ixp").get<std::string>();
     v.expected = j.at("expected").get<double>();
-    v.scale = std::max(1.0, std::fabs(v.expected));
     for (const auto &x : j.at("inputs")) {
       v.inputs.push_back(x.get<float>());
-      v.scale = std::max(v.scale, std::fabs(x.get<double>()));
+      v.exactInputs.push_back(x.get<double>());
     }
-    for (std::sregex_iterator it(v.ixp.begin(), v.ixp.end(), literal), end; it != end; ++it)
-      v.scale = std::max(v.scale, std::fabs(std::strtod(it->str().c_str(), nullptr)));
     out.push_back(std::move(v));
   }
   return out;
 }
 
-bool close(double got, double expected, double scale) {
+bool close(double got, double expected, double bound) {
   if (std::isnan(expected))
     return std::isnan(got);
   if (std::isinf(expected))
     return got == expected;
-  return std::fabs(got - expected) <= 1e-5 * scale + 1e-6;
+  return std::fabs(got - expected) <= 2 * bound + 1e-12 * std::max(1.0, std::fabs(expected));
 }
 
 void runAtLevel(int level) {
@@ -85,7 +81,7 @@ void runAtLevel(int level) {
     GTEST_SKIP() << "no peer vectors at " << file;
   auto vectors = loadVectors(file);
   ASSERT_GT(vectors.size(), 8000u);
-  unsigned failed = 0;
+  unsigned failed = 0, outOfRange = 0, passed = 0, loose = 0;
   for (const Vector &v : vectors) {
     rigc::ir::Module m;
     std::string errors;
@@ -95,23 +91,40 @@ void runAtLevel(int level) {
         break;
       continue;
     }
-#ifdef RIGC_HAVE_PASSES
+    auto bound = rigc::testing::evaluateWithErrorBound(m.functions[0], v.exactInputs);
+    ASSERT_EQ(bound.size(), 1u) << v.ixp;
+    if (bound[0].outOfFloatRange) {
+      ++outOfRange;
+      continue;
+    }
     std::string passErrors;
-    ASSERT_TRUE(rigc::passes::runPipelineForTest(m, level, passErrors)) << passErrors;
-#else
-    if (level != 0)
-      GTEST_SKIP() << "no pass manager in this build";
-#endif
+    ASSERT_TRUE(rigc::testing::runLevel(m, level, passErrors)) << passErrors;
     auto out = rigc::ir::interpret(m.functions[0], v.inputs);
     ASSERT_EQ(out.size(), 1u) << v.ixp;
-    if (!close(out[0], v.expected, v.scale)) {
+    // A result that is off by more than 1% and passes only because its bound
+    // is that wide would make the comparison meaningless. (Wide bounds are
+    // common where they do not matter: `x == x` has a bound of 2, since
+    // first-order analysis cannot see that both sides err alike.)
+    if (std::fabs(out[0] - v.expected) > 0.01 * std::max(1.0, std::fabs(v.expected)))
+      ++loose;
+    if (close(out[0], v.expected, bound[0].error)) {
+      ++passed;
+    } else {
       ADD_FAILURE() << v.source << " at -O" << level << ": " << v.ixp << "\n  got "
-                    << out[0] << ", expected " << v.expected;
+                    << out[0] << ", expected " << v.expected << ", float32 error bound "
+                    << bound[0].error;
       if (++failed > 20)
         break;
     }
   }
+  std::cout << "peer vectors at -O" << level << ": " << passed << " passed, " << failed
+            << " failed, " << outOfRange << " outside float32's range (not compared), " << loose
+            << " off by more than 1% within a wide bound\n";
   EXPECT_EQ(failed, 0u);
+  // Only the handful of DBL_MAX literals may be set aside.
+  EXPECT_LT(outOfRange, 10u);
+  // The bound must stay a real constraint, not a blanket excuse.
+  EXPECT_EQ(loose, 0u);
 }
 
 TEST(PeerVectors, O0) { runAtLevel(0); }

@@ -1,0 +1,238 @@
+//===- PassManager.cpp - pipelines and instrumentation ---------------------===//
+//
+// Runs passes over a module and does the bookkeeping the dump flags ask for;
+// see PassManager.h. The -O levels are defined here, in pipelineForLevel.
+//
+//===----------------------------------------------------------------------===//
+#include "passes/PassManager.h"
+
+#include "ir/Printer.h"
+#include "ir/Verifier.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+namespace rigc::passes {
+
+std::vector<std::string> pipelineForLevel(int level, bool strictFp) {
+  if (level <= 0)
+    // Lowering only: check what the frontend built, change nothing.
+    return {"verify"};
+
+  if (level == 1)
+    return {
+        // -O1 is exactly the seed talk's optimizer, in the order its slides
+        // give, so its worked examples come out as printed there.
+        "negate-refactor",          // first: turns `x / -30` into a div by the const -30
+        "bake-constants",           // then every all-constant subtree is one const ...
+        "div-to-mul",               // ... so each constant divisor is visible here
+        "remove-identities",        // x/1 became x*1 above; constants are final now
+        "merge-identical-branches", // arms are simplified, so equal arms look equal
+        "fuse-madd",                // last rewrite: the others match plain add/mul
+        "dce",                      // drop the leftovers so the IR is the slide's tree
+    };
+
+  std::vector<std::string> o2 = {
+      "negate-refactor",          // as in -O1: constants and negation first
+      "bake-constants",
+      "div-to-mul",
+      "remove-identities",        // may produce `0 - x` -> neg(x) ...
+      "negate-refactor",          // ... which cancels against the op around it
+      "affine-canon",             // linear sums in one order: k0 + k1*x1 + ...
+      "cse",                      // equal subtrees (the two arms' copies) become one
+      "merge-identical-branches", // after cse and canonical order, more arms match
+      "hoist-select",             // arms differing in one operand share the rest
+      "fuse-madd",                // as in -O1, after everything that matches add/mul
+      "cse",                      // fusion can recreate identical madds
+      "dedup-constants",          // a no-op after cse: kept as the guarantee the constant table needs
+      "dce",
+  };
+  if (strictFp)
+    // --strict-fp: only passes with an exact mode (the others restrict
+    // themselves to their exact rules when they see the option).
+    o2.erase(std::remove_if(o2.begin(), o2.end(),
+                            [](const std::string &name) {
+                              return !createPass(name)->usableUnderStrictFp();
+                            }),
+             o2.end());
+  return o2;
+}
+
+std::string unknownPassMessage(std::string_view name) {
+  std::string message = "unknown pass '" + std::string(name) + "'";
+  std::string suggestion = closestPassName(name);
+  if (!suggestion.empty())
+    message += "; did you mean '" + suggestion + "'?";
+  return message + " (rigc opt --print-passes lists them)";
+}
+
+PassManager::PassManager(PassOptions options, Instrumentation instr)
+    : options_(options), instr_(std::move(instr)) {}
+PassManager::~PassManager() = default;
+
+bool PassManager::addPass(std::string_view name, std::string &error) {
+  std::unique_ptr<Pass> pass = createPass(name);
+  if (!pass) {
+    error = unknownPassMessage(name);
+    return false;
+  }
+  passes_.push_back(std::move(pass));
+  return true;
+}
+
+bool PassManager::addPasses(const std::vector<std::string> &names, std::string &error) {
+  for (const std::string &name : names)
+    if (!addPass(name, error))
+      return false;
+  return true;
+}
+
+bool PassManager::validateInstrumentation(std::string &error) const {
+  for (const auto *list : {&instr_.printBefore, &instr_.printAfter})
+    for (const std::string &name : *list)
+      if (!isPassName(name)) {
+        error = unknownPassMessage(name);
+        return false;
+      }
+  return true;
+}
+
+namespace {
+
+bool listed(const std::vector<std::string> &names, std::string_view name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+void dump(std::ostream &os, const std::string &banner, const ir::Module &m) {
+  os << "; *** IR Dump " << banner << " ***\n";
+  ir::print(m, os);
+}
+
+std::string twoDigits(size_t n) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%02zu", n);
+  return buf;
+}
+
+} // namespace
+
+bool PassManager::run(ir::Module &m, DiagnosticEngine &diag, std::ostream &dumps) {
+  PassContext ctx(&diag, &dumps, options_);
+  seconds_.assign(passes_.size(), 0.0);
+
+  auto writeDumpFile = [&](size_t index, std::string_view name) {
+    std::filesystem::path path =
+        std::filesystem::path(instr_.dumpDir) / (twoDigits(index) + "-" + std::string(name) + ".rir");
+    std::ofstream out(path);
+    out << "; " << (index == 0 ? "input of the pipeline" : "after pass " + std::string(name))
+        << "\n";
+    ir::print(m, out);
+    if (!out) {
+      diag.errorInFile(path.string(), "cannot write the IR dump");
+      return false;
+    }
+    return true;
+  };
+  if (!instr_.dumpDir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(instr_.dumpDir, ec);
+    if (ec) {
+      diag.errorInFile(instr_.dumpDir, "cannot create the dump directory: " + ec.message());
+      return false;
+    }
+    if (!writeDumpFile(0, "input"))
+      return false;
+  }
+  if (instr_.printChanged)
+    dump(dumps, "At Start", m);
+
+  bool ok = true;
+  for (size_t i = 0; i < passes_.size() && ok; ++i) {
+    Pass &pass = *passes_[i];
+    std::string_view name = pass.name();
+    if (instr_.debugPassManager)
+      dumps << "Running pass: " << name << "\n";
+    if (instr_.printBeforeAll || listed(instr_.printBefore, name))
+      dump(dumps, "Before " + std::string(name), m);
+
+    auto start = std::chrono::steady_clock::now();
+    bool changed = pass.runOnModule(m, ctx);
+    seconds_[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    if (ctx.failed()) {
+      diag.errorInFile("", "pass '" + std::string(name) + "' failed: " + ctx.failure());
+      ok = false;
+    }
+    if (instr_.printAfterAll || listed(instr_.printAfter, name))
+      dump(dumps, "After " + std::string(name), m);
+    else if (instr_.printChanged) {
+      if (changed)
+        dump(dumps, "After " + std::string(name), m);
+      else
+        dumps << "; *** IR Dump After " << name << " omitted because no change ***\n";
+    }
+    if (!instr_.dumpDir.empty() && !writeDumpFile(i + 1, name))
+      ok = false;
+    if (ok && instr_.verifyEach && !ir::verify(m, diag)) {
+      diag.errorInFile("", "the IR is invalid after pass '" + std::string(name) + "'");
+      ok = false;
+    }
+  }
+
+  if (instr_.timePasses) {
+    std::ios savedFormat(nullptr);
+    savedFormat.copyfmt(dumps);
+    double total = 0;
+    for (double s : seconds_)
+      total += s;
+    dumps << "===" << std::string(73, '-') << "===\n"
+          << "                      ... Pass execution timing report ...\n"
+          << "===" << std::string(73, '-') << "===\n"
+          << "  Total Execution Time: " << std::fixed << std::setprecision(6) << total
+          << " seconds\n\n"
+          << "   ---Wall Time---  --- Name ---\n";
+    for (size_t i = 0; i < passes_.size(); ++i)
+      dumps << "   " << std::setw(8) << std::setprecision(6) << seconds_[i] << " ("
+            << std::setw(5) << std::setprecision(1)
+            << (total > 0 ? 100.0 * seconds_[i] / total : 0.0) << "%)  " << passes_[i]->name()
+            << "\n";
+    dumps << "   " << std::setw(8) << std::setprecision(6) << total << " (100.0%)  Total\n";
+    dumps.copyfmt(savedFormat);
+  }
+  if (instr_.stats)
+    printStatistics(dumps);
+  return ok;
+}
+
+void PassManager::printStatistics(std::ostream &os) const {
+  // A pass that appears twice in a pipeline reports one sum, as in LLVM.
+  std::map<std::pair<std::string, std::string>, std::pair<uint64_t, std::string>> sums;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (const auto &pass : passes_)
+    for (const Pass::Statistic *s : pass->statistics()) {
+      auto key = std::make_pair(std::string(pass->name()), std::string(s->name()));
+      auto [it, inserted] = sums.emplace(key, std::make_pair(0, s->description()));
+      if (inserted)
+        order.push_back(key);
+      it->second.first += s->value();
+    }
+  os << "===" << std::string(73, '-') << "===\n"
+     << "                          ... Statistics Collected ...\n"
+     << "===" << std::string(73, '-') << "===\n";
+  for (const auto &key : order) {
+    const auto &[value, description] = sums[key];
+    if (value == 0)
+      continue;
+    os << std::setw(6) << value << " " << key.first << "." << key.second << " - " << description
+       << "\n";
+  }
+}
+
+} // namespace rigc::passes

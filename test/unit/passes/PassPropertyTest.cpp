@@ -1,0 +1,229 @@
+//===- PassPropertyTest.cpp - every pass and pipeline keeps the meaning -----===//
+//
+// Differential property test: seeded random expressions in the full language
+// (test/support/RandomExpr.h) are compiled by the frontend; each pass alone,
+// and each pipeline, is run on a copy; the interpreter's outputs before and
+// after must agree on random inputs, according to the pass's declared
+// numeric contract (docs/passes.md):
+//
+//   exact        the same bits (any NaN equals any NaN), on every input,
+//                inf, NaN and +-0 inputs included;
+//   finite-only  equal as floats (+0 == -0) on samples where the original
+//                computes only finite values; samples with an inf or NaN
+//                anywhere in the original's live values are skipped;
+//   inexact      like finite-only, within kRelTolerance times the largest
+//                magnitude among the original's live values (at least 1).
+//
+// A pipeline's contract is the weakest of its passes'. The seeds are fixed,
+// so a failure reproduces; the failing program text is printed.
+//
+//===----------------------------------------------------------------------===//
+#include "frontend/Frontend.h"
+#include "ir/Interpreter.h"
+#include "ir/Printer.h"
+#include "ir/Verifier.h"
+#include "passes/PassManager.h"
+#include "test/support/RandomExpr.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+using namespace rigc;
+using passes::FpContract;
+
+namespace {
+
+constexpr unsigned kPrograms = 400;
+constexpr unsigned kSamplesPerProgram = 24;
+constexpr unsigned kInputs = 4;
+/// Tolerance for inexact passes, relative to the largest live intermediate:
+/// about 2^-20, the bound docs/passes.md states (a few roundings of the
+/// largest term). Observed differences are near 1e-7.
+constexpr double kRelTolerance = 1e-6;
+
+/// Every value the function computes, in body order (the reference
+/// interpreter evaluates the same way; this also sees the intermediates).
+std::vector<float> evaluateAll(const ir::Function &f, const std::vector<float> &inputs) {
+  std::vector<float> values(f.body.size());
+  for (size_t i = 0; i < f.body.size(); ++i) {
+    const ir::Instr &in = f.body[i];
+    if (in.op == ir::Op::Const) {
+      values[i] = in.imm;
+    } else if (in.op == ir::Op::Input) {
+      values[i] = inputs[in.index];
+    } else {
+      std::vector<float> operands;
+      for (ir::ValueId o : in.operands)
+        operands.push_back(values[o]);
+      values[i] = ir::evaluateOp(in.op, operands);
+    }
+  }
+  return values;
+}
+
+std::vector<char> liveValues(const ir::Function &f) {
+  std::vector<char> live(f.body.size(), 0);
+  for (const ir::OutputDecl &o : f.outputs)
+    live[o.value] = 1;
+  for (size_t i = f.body.size(); i-- > 0;)
+    if (live[i])
+      for (ir::ValueId o : f.body[i].operands)
+        live[o] = 1;
+  return live;
+}
+
+bool sameBits(float a, float b) {
+  if (std::isnan(a) && std::isnan(b))
+    return true;
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+float randomInput(std::mt19937_64 &rng, bool specials) {
+  std::uniform_int_distribution<int> kind(0, specials ? 11 : 9);
+  switch (kind(rng)) {
+  case 0: return 0.0f;
+  case 1: return static_cast<float>(std::uniform_int_distribution<int>(-90, 90)(rng));
+  case 10: return std::numeric_limits<float>::infinity() * (rng() % 2 ? 1.0f : -1.0f);
+  case 11: return rng() % 2 ? std::numeric_limits<float>::quiet_NaN() : -0.0f;
+  default: return std::uniform_real_distribution<float>(-100.0f, 100.0f)(rng);
+  }
+}
+
+struct Subject {
+  std::string label;
+  std::vector<std::string> passes;
+  bool strictFp;
+  FpContract contract;
+};
+
+FpContract weakest(const std::vector<std::string> &names) {
+  FpContract c = FpContract::Exact;
+  for (const std::string &n : names)
+    c = std::max(c, passes::createPass(n)->contract());
+  return c;
+}
+
+std::vector<Subject> subjects() {
+  std::vector<Subject> out;
+  for (const passes::PassInfo &p : passes::registeredPasses()) {
+    out.push_back({p.name, {p.name}, false, passes::createPass(p.name)->contract()});
+    // Under --strict-fp every pass that stays in the pipelines must be exact.
+    if (passes::createPass(p.name)->usableUnderStrictFp())
+      out.push_back({std::string(p.name) + " --strict-fp", {p.name}, true, FpContract::Exact});
+  }
+  for (int level = 0; level <= 2; ++level) {
+    auto names = passes::pipelineForLevel(level, false);
+    out.push_back({"-O" + std::to_string(level), names, false, weakest(names)});
+  }
+  out.push_back({"-O2 --strict-fp", passes::pipelineForLevel(2, true), true, FpContract::Exact});
+  return out;
+}
+
+struct Tally {
+  unsigned compared = 0, skipped = 0, programsChanged = 0;
+};
+
+} // namespace
+
+TEST(PassProperty, EveryPassAndPipelineKeepsTheMeaning) {
+  std::vector<Subject> all = subjects();
+  std::vector<Tally> tallies(all.size());
+  std::mt19937_64 rng(20121234);
+  unsigned failures = 0;
+
+  for (unsigned program = 0; program < kPrograms && failures < 5; ++program) {
+    std::string text = rigc::testing::randomExpressionSource(rng, kInputs, 2 + program % 3);
+    ir::Module original;
+    std::string errors;
+    ASSERT_TRUE(frontend::compileInternalText(text, original, &errors))
+        << "generated program does not compile:\n" << text << "\n" << errors;
+    ASSERT_EQ(original.functions.size(), 1u);
+    const ir::Function &before = original.functions[0];
+    const std::vector<char> liveBefore = liveValues(before);
+
+    std::vector<std::vector<float>> samples;
+    for (unsigned s = 0; s < kSamplesPerProgram; ++s) {
+      std::vector<float> in(kInputs);
+      for (float &x : in)
+        x = randomInput(rng, /*specials=*/s % 4 == 3);
+      samples.push_back(in);
+    }
+
+    for (size_t si = 0; si < all.size() && failures < 5; ++si) {
+      const Subject &subject = all[si];
+      ir::Module optimized = original;
+      SourceManager sm;
+      std::ostringstream sink;
+      DiagnosticEngine diag(sm, sink);
+      passes::PassManager pm(passes::PassOptions{subject.strictFp});
+      std::string error;
+      ASSERT_TRUE(pm.addPasses(subject.passes, error)) << error;
+      ASSERT_TRUE(pm.run(optimized, diag, sink)) << subject.label << ": " << sink.str();
+      std::string verifyError;
+      ASSERT_TRUE(ir::verify(optimized.functions[0], verifyError))
+          << subject.label << " broke the IR: " << verifyError << "\n" << text;
+      const ir::Function &after = optimized.functions[0];
+      if (ir::print(after) != ir::print(before))
+        ++tallies[si].programsChanged;
+
+      for (const std::vector<float> &in : samples) {
+        std::vector<float> all0 = evaluateAll(before, in);
+        std::vector<float> expected = ir::interpret(before, in);
+        std::vector<float> actual = ir::interpret(after, in);
+        ASSERT_EQ(expected.size(), actual.size());
+        bool finite = true;
+        double scale = 1.0;
+        for (size_t v = 0; v < all0.size(); ++v)
+          if (liveBefore[v]) {
+            finite &= std::isfinite(all0[v]);
+            if (std::isfinite(all0[v]))
+              scale = std::max(scale, std::fabs(static_cast<double>(all0[v])));
+          }
+        if (subject.contract != FpContract::Exact && !finite) {
+          ++tallies[si].skipped;
+          continue;
+        }
+        ++tallies[si].compared;
+        for (size_t k = 0; k < expected.size(); ++k) {
+          bool ok;
+          switch (subject.contract) {
+          case FpContract::Exact: ok = sameBits(expected[k], actual[k]); break;
+          case FpContract::FiniteOnly: ok = expected[k] == actual[k]; break;
+          default:
+            ok = std::fabs(static_cast<double>(expected[k]) - actual[k]) <= kRelTolerance * scale;
+          }
+          if (!ok) {
+            ++failures;
+            ADD_FAILURE() << subject.label << " (" << passes::spelling(subject.contract)
+                          << ") changed output " << k << ": " << expected[k] << " became "
+                          << actual[k] << " for inputs " << in[0] << ", " << in[1] << ", "
+                          << in[2] << ", " << in[3] << "\nprogram:\n" << text << "\nbefore:\n"
+                          << ir::print(before) << "after:\n" << ir::print(after);
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  // The test must have tested something for every subject.
+  for (size_t si = 0; si < all.size(); ++si) {
+    std::cout << "  " << all[si].label << ": " << tallies[si].compared << " samples compared ("
+              << passes::spelling(all[si].contract) << "), " << tallies[si].skipped
+              << " skipped (non-finite); changed " << tallies[si].programsChanged << " of "
+              << kPrograms << " programs\n";
+    // A pass that never fires on the corpus would make its agreement vacuous.
+    bool changesNothing = all[si].label.rfind("verify", 0) == 0 ||
+                          all[si].label.rfind("print", 0) == 0 || all[si].label == "-O0";
+    if (!changesNothing)
+      EXPECT_GT(tallies[si].programsChanged, 0u) << all[si].label << " never changed a program";
+    EXPECT_GT(tallies[si].compared, kPrograms * kSamplesPerProgram / 4)
+        << all[si].label << " compared " << tallies[si].compared << ", skipped "
+        << tallies[si].skipped;
+  }
+}
