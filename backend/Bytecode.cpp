@@ -1,0 +1,221 @@
+//===- Bytecode.cpp - IR output trees to the seed talk's node bytes ---------===//
+//
+// Walks one output's tree in prefix order and writes one byte per node from
+// the table in rigc/Opcodes.def. The mapping from IR:
+//   const / input            -> .c[k] / .i[n] (wide two-byte forms from 16 on)
+//   select(cmpXX(a, b), t, e) -> the seed's compare-and-select: 0x3X a b t e
+//   select(c, t, e), other c  -> the extension 0x0D c t e
+//   any other op              -> its RIGC_OP byte (madd 0x04, cmplt 0x43, ...)
+// Constants are deduplicated by bits and numbered by first appearance in the
+// walk, as on the slides. Shared SSA values are written once per use: the
+// bytecode is a tree. Size and depth are measured in one pass over the body
+// (which is in dependency order) before the walk, so a huge unfolded DAG or a
+// deep chain is refused without recursing into it; the finished code is then
+// checked by the runtime's own format::checkCode, so the compiler never
+// writes code the loader would refuse.
+//
+//===----------------------------------------------------------------------===//
+#include "backend/Bytecode.h"
+
+#include "rigc/Format.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+
+namespace rigc::backend {
+
+namespace {
+
+constexpr uint8_t kNoByte = 0xFF; // a reserved byte (kind 0xF): never an opcode
+
+struct ByteTables {
+  std::array<uint8_t, ir::kNumOps> op{};        ///< eager IR op -> node byte
+  std::array<uint8_t, ir::kNumOps> cmpSelect{}; ///< comparison -> compare-and-select byte
+  uint8_t select = kNoByte;
+  ByteTables() {
+    op.fill(kNoByte);
+    cmpSelect.fill(kNoByte);
+#define RIGC_OP(NAME, BYTE, ARITY, MNEMONIC, IR_OP, EVAL) op[unsigned(ir::Op::IR_OP)] = BYTE;
+#define RIGC_SELECT(NAME, BYTE, MNEMONIC, IR_OP) select = BYTE;
+#define RIGC_CMPSEL(NAME, BYTE, MNEMONIC, IR_CMP, CMP) cmpSelect[unsigned(ir::Op::IR_CMP)] = BYTE;
+#include "rigc/Opcodes.def"
+  }
+};
+
+const ByteTables &tables() {
+  static const ByteTables t;
+  return t;
+}
+
+/// Is `v` a comparison a select can fuse into its compare-and-select node?
+bool fusesIntoSelect(const ir::Function &f, ir::ValueId v) {
+  return tables().cmpSelect[unsigned(f.at(v).op)] != kNoByte;
+}
+
+class Encoder {
+public:
+  Encoder(const ir::Function &f, EncodedExpression &out) : f_(f), out_(out) {}
+
+  bool leaf(uint8_t kind, uint8_t wideKind, unsigned index, const char *what) {
+    if (index >= format::kMaxLeafIndex) {
+      error_ = std::string("the expression needs ") + what + " " + std::to_string(index) +
+               "; at most " + std::to_string(format::kMaxLeafIndex) + " fit in one expression";
+      return false;
+    }
+    if (index < 16) {
+      out_.code.push_back(uint8_t(kind << 4 | index));
+    } else {
+      out_.code.push_back(uint8_t(wideKind << 4 | index >> 4));
+      out_.code.push_back(uint8_t(0xA0 | (index & 15)));
+    }
+    return true;
+  }
+
+  bool emit(ir::ValueId v) {
+    const ir::Instr &in = f_.at(v);
+    switch (in.op) {
+    case ir::Op::Const: {
+      const uint32_t bits = std::bit_cast<uint32_t>(in.imm);
+      auto it = std::find(constantBits_.begin(), constantBits_.end(), bits);
+      unsigned k = unsigned(it - constantBits_.begin());
+      if (it == constantBits_.end()) {
+        constantBits_.push_back(bits);
+        out_.constants.push_back(in.imm);
+      }
+      return leaf(0x1, 0x8, k, "constant");
+    }
+    case ir::Op::Input:
+      return leaf(0x2, 0x9, in.index, "input");
+    case ir::Op::Select: {
+      const ir::ValueId cond = in.operands[0];
+      if (fusesIntoSelect(f_, cond)) {
+        out_.code.push_back(tables().cmpSelect[unsigned(f_.at(cond).op)]);
+        return emit(f_.at(cond).operands[0]) && emit(f_.at(cond).operands[1]) &&
+               emit(in.operands[1]) && emit(in.operands[2]);
+      }
+      out_.code.push_back(tables().select);
+      break;
+    }
+    default: {
+      const uint8_t b = tables().op[unsigned(in.op)];
+      if (b == kNoByte) {
+        error_ = std::string("op '") + ir::mnemonic(in.op) + "' has no bytecode";
+        return false;
+      }
+      out_.code.push_back(b);
+      break;
+    }
+    }
+    for (ir::ValueId operand : in.operands)
+      if (!emit(operand))
+        return false;
+    return true;
+  }
+
+  std::string error_;
+
+private:
+  const ir::Function &f_;
+  EncodedExpression &out_;
+  std::vector<uint32_t> constantBits_;
+};
+
+/// Checks the IR the walk relies on and measures the tree below `root`:
+/// nodes (leaves counted once) and depth, as the encoding will have them.
+bool measure(const ir::Function &f, ir::ValueId root, uint64_t &nodes, unsigned &depth,
+             std::string &error) {
+  std::vector<uint64_t> size(root + 1, 0);
+  std::vector<unsigned> height(root + 1, 0);
+  constexpr uint64_t kSaturate = uint64_t(1) << 40;
+  for (ir::ValueId v = 0; v <= root; ++v) {
+    const ir::Instr &in = f.at(v);
+    if (unsigned(in.op) >= ir::kNumOps || in.operands.size() != ir::arity(in.op)) {
+      error = "%" + std::to_string(v) + " is malformed (unknown op or wrong operand count)";
+      return false;
+    }
+    for (ir::ValueId o : in.operands)
+      if (o >= v) {
+        error = "%" + std::to_string(v) + " uses %" + std::to_string(o) + ", not an earlier value";
+        return false;
+      }
+    // A select absorbs a comparison condition: its operands are the comparison's two
+    // plus then/else, and the comparison node itself disappears.
+    std::vector<ir::ValueId> children = in.operands;
+    if (in.op == ir::Op::Select && fusesIntoSelect(f, in.operands[0])) {
+      const ir::Instr &cmp = f.at(in.operands[0]);
+      children = {cmp.operands[0], cmp.operands[1], in.operands[1], in.operands[2]};
+    }
+    uint64_t s = 1;
+    unsigned h = 0;
+    for (ir::ValueId c : children) {
+      s = std::min(kSaturate, s + size[c]);
+      h = std::max(h, height[c]);
+    }
+    size[v] = s;
+    height[v] = h + 1;
+  }
+  nodes = size[root];
+  depth = height[root];
+  return true;
+}
+
+} // namespace
+
+bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression &out,
+                  std::string &error) {
+  out = EncodedExpression();
+  const std::string where = "expression '@" + f.name + "'";
+  if (outputIndex >= f.outputs.size()) {
+    error = where + " has no output " + std::to_string(outputIndex);
+    return false;
+  }
+  const ir::OutputDecl &o = f.outputs[outputIndex];
+  if (o.value == ir::kNoValue || o.value >= f.body.size()) {
+    error = where + ": output " + std::to_string(outputIndex) + " has no value";
+    return false;
+  }
+  if (f.inputs.size() > format::kMaxLeafIndex) {
+    error = where + " has " + std::to_string(f.inputs.size()) + " inputs; at most " +
+            std::to_string(format::kMaxLeafIndex) + " fit in one expression";
+    return false;
+  }
+  uint64_t nodes = 0;
+  unsigned depth = 0;
+  if (!measure(f, o.value, nodes, depth, error)) {
+    error = where + ": " + error;
+    return false;
+  }
+  if (nodes > format::kMaxCodeLength) {
+    error = where + ": output " + std::to_string(outputIndex) + " unfolds to " +
+            std::to_string(nodes) + " nodes; at most " + std::to_string(format::kMaxCodeLength) +
+            " bytes of code fit in one expression";
+    return false;
+  }
+  if (depth > format::kMaxDepth) {
+    error = where + ": output " + std::to_string(outputIndex) + " nests " + std::to_string(depth) +
+            " deep; the VMs allow at most " + std::to_string(format::kMaxDepth);
+    return false;
+  }
+  out.outputPlug = o.plug;
+  out.init = o.init;
+  for (const ir::InputDecl &in : f.inputs)
+    out.inputPlugs.push_back(in.plug);
+  Encoder enc(f, out);
+  if (!enc.emit(o.value)) {
+    error = where + ": " + enc.error_;
+    out = EncodedExpression();
+    return false;
+  }
+  format::CodeShape shape;
+  std::string message;
+  if (!format::checkCode(out.code, unsigned(out.constants.size()), unsigned(out.inputPlugs.size()),
+                         shape, message)) {
+    error = where + ": " + message;
+    out = EncodedExpression();
+    return false;
+  }
+  return true;
+}
+
+} // namespace rigc::backend

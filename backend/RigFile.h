@@ -1,0 +1,58 @@
+//===- RigFile.h - write a module as a .rigb file --------------------------===//
+//
+// The binary a game ships (layout in docs/bytecode.md, constants in
+// runtime/include/rigc/Format.h): a header, the rig's plug table (every plug
+// name once, with its FNV-1a 32 hash, the talk's "unique joint hash name"),
+// then one record per output tree in dependency order (ir::orderByDependency)
+// with its output plug, input plugs, init value, float32 constants and code.
+//
+// Plugs with an empty name (internal-form text) get a name of their own,
+// "<function>.I[n]" / "<function>.O[n]" (backend::inputPlugName), so they
+// connect to nothing, as in ir/Rig.h. The plug table is sorted bytewise, as
+// the generated C++ numbers its plugs (backend::rigPlugNames), so a VM's
+// channel array and the C++ function's plug array are the same array. The written file is loaded back with the runtime's verifier
+// before it is returned, so the compiler never produces a file the runtime
+// refuses.
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include "backend/Bytecode.h"
+#include "backend/CppEmitter.h" // inputPlugName / outputPlugName, shared with --emit=cpp
+#include "ir/IR.h"
+#include "support/Diagnostics.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace rigc::backend {
+
+/// Sizes of a written file, for `--stats`.
+struct RigFileStats {
+  size_t fileBytes = 0;
+  size_t plugs = 0;
+  size_t expressions = 0;
+  size_t codeBytes = 0;       ///< sum of code lengths
+  size_t maxCodeLength = 0;
+  size_t constants = 0;       ///< sum of constant-table sizes
+  double averageCodeLength() const { return expressions ? double(codeBytes) / expressions : 0.0; }
+};
+
+/// Encodes every output of every function, in dependency order. Errors
+/// (cycles, plugs written twice, trees that do not fit) are reported at the
+/// function's location. Returns false after diagnosing.
+bool encodeRig(const ir::Module &m, std::vector<EncodedExpression> &records,
+               DiagnosticEngine &diag);
+
+/// Serializes already ordered records (with non-empty plug names). Fails
+/// (after diagnosing) only when the result would exceed a format limit.
+bool serializeRig(const std::vector<EncodedExpression> &records, std::vector<uint8_t> &out,
+                  DiagnosticEngine &diag, RigFileStats *stats = nullptr);
+
+/// encodeRig + serializeRig + a load of the result by the runtime verifier.
+/// On failure `out` is empty.
+bool writeRigFile(const ir::Module &m, std::vector<uint8_t> &out, DiagnosticEngine &diag,
+                  RigFileStats *stats = nullptr);
+
+} // namespace rigc::backend

@@ -1,0 +1,127 @@
+//===- Program.h - a verified .rigb rig, and the two VMs that run it -------===//
+//
+// An engine loads a .rigb buffer once with Program::load. The loader verifies
+// everything a malicious or damaged file could get wrong (magic, version,
+// endianness, every count, length, offset and index, the plug hashes, each
+// expression's code via format::checkCode, both depth limits, dependency
+// order) and refuses a bad buffer with a LoadError and a message. After that
+// the evaluators run without any check.
+//
+// Evaluation works on a flat array of channels, one float per entry of the
+// plug table: each expression reads its input plugs from the array and writes
+// its output plug into it, in the file's dependency order, so an expression
+// that reads another's output sees this frame's value. A Program is immutable
+// after load and may be shared by any number of threads; all per-call state
+// (the value stack, the recursion) lives on the caller's stack, and no
+// evaluator allocates.
+//
+// Two evaluators, as in the seed talk:
+//  - recursive, over the prefix code; a select evaluates only its taken branch
+//    (the talk's "lazy evaluation of branches") and skips the other;
+//  - iterative, running the same prefix code from its last byte to its first
+//    with a value stack of format::kMaxDepth floats; it evaluates both branches.
+// Both compute every operation with rigc/OpSemantics.h, so they agree with the
+// compiler's interpreter bit for bit.
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include "rigc/Format.h"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rigc {
+
+enum class LoadError : uint8_t {
+  None = 0,
+  Truncated,          ///< the buffer ends before a section it declares
+  BadMagic,
+  UnsupportedVersion,
+  BadEndianness,
+  BadHeader,          ///< reserved fields, declared size or depths inconsistent
+  CountTooLarge,      ///< a count exceeds a limit or cannot fit in the buffer
+  BadPlug,            ///< name out of the pool, empty, too long, hash mismatch, duplicate
+  BadExpression,      ///< record fields out of range, bad plug index, padding
+  BadCode,            ///< not one well-formed tree of known nodes within the limits
+  NotInDependencyOrder, ///< an expression reads a plug written by itself or a later one
+  DuplicateOutput,    ///< two expressions write one plug
+};
+
+/// A stable lower-case name of the error, e.g. "bad-code".
+const char *loadErrorName(LoadError e);
+
+struct LoadStatus {
+  LoadError error = LoadError::None;
+  std::string message; ///< what is wrong and where (byte offset, expression, plug)
+  bool ok() const { return error == LoadError::None; }
+};
+
+/// One expression of a loaded program (views into the Program).
+struct ExpressionView {
+  uint32_t outputPlug = 0;
+  float init = 0.0f;
+  std::span<const uint32_t> inputPlugs; ///< .i[n] -> plug index
+  std::span<const float> constants;     ///< .c[k]
+  std::span<const uint8_t> code;        ///< prefix-order node bytes
+  unsigned recursionDepth = 0;
+  unsigned stackDepth = 0;
+};
+
+class Program {
+public:
+  static constexpr uint32_t kNoPlug = ~0u;
+
+  /// Verifies `bytes` and, when they are a valid .rigb, replaces `out` with
+  /// the program they hold. On failure `out` is left empty.
+  static LoadStatus load(std::span<const uint8_t> bytes, Program &out);
+
+  uint32_t plugCount() const { return static_cast<uint32_t>(plugHashes_.size()); }
+  std::string_view plugName(uint32_t plug) const;
+  uint32_t plugHash(uint32_t plug) const { return plugHashes_[plug]; }
+  /// The index of the plug called `name`, or kNoPlug.
+  uint32_t findPlug(std::string_view name) const;
+  /// True when some expression writes `plug` (otherwise it is a rig input).
+  bool isOutput(uint32_t plug) const { return plugWritten_[plug] != 0; }
+
+  uint32_t expressionCount() const { return static_cast<uint32_t>(records_.size()); }
+  ExpressionView expression(uint32_t index) const;
+  unsigned maxRecursionDepth() const { return maxRecursionDepth_; }
+  unsigned maxStackDepth() const { return maxStackDepth_; }
+
+  /// Writes every expression's init value into its output channel.
+  void initializeChannels(std::span<float> channels) const;
+
+  /// Evaluates every expression in dependency order. Precondition:
+  /// channels.size() >= plugCount() (the only thing not checked at load).
+  void evaluateRecursive(std::span<float> channels) const;
+  void evaluateIterative(std::span<float> channels) const;
+
+  /// One expression's value on `channels`, without writing it.
+  float evaluateExpressionRecursive(uint32_t index, std::span<const float> channels) const;
+  float evaluateExpressionIterative(uint32_t index, std::span<const float> channels) const;
+
+private:
+  struct Record {
+    uint32_t outputPlug;
+    float init;
+    uint32_t inputBegin, inputCount;
+    uint32_t constantBegin, constantCount;
+    uint32_t codeBegin, codeLength;
+    uint8_t recursionDepth, stackDepth;
+  };
+
+  std::vector<Record> records_;
+  std::vector<uint32_t> inputPlugs_;
+  std::vector<float> constants_;
+  std::vector<uint8_t> code_;
+  std::string names_;
+  std::vector<uint32_t> nameBegin_, nameLength_, plugHashes_;
+  std::vector<uint8_t> plugWritten_;
+  unsigned maxRecursionDepth_ = 0, maxStackDepth_ = 0;
+};
+
+} // namespace rigc

@@ -1,0 +1,125 @@
+//===- CheckCode.cpp - is one expression's code a single well-formed tree? ===//
+//
+// Three linear passes over the bytes, none recursive:
+//  1. every byte is a node of the table; wide leaves are followed by their
+//     tail and tails follow a wide leaf; leaf indices are in range;
+//  2. forward, with an explicit stack of "operands still missing" per open
+//     node: the code is exactly one prefix tree (no missing operands, no
+//     bytes after it) and its depth is within the limit;
+//  3. backward, as the iterative VM runs it: the value stack never holds
+//     more than the limit.
+//
+//===----------------------------------------------------------------------===//
+#include "rigc/Format.h"
+
+namespace rigc::format {
+
+namespace {
+std::string hexByte(uint8_t b) {
+  const char *digits = "0123456789abcdef";
+  return std::string("0x") + digits[b >> 4] + digits[b & 15];
+}
+std::string at(size_t pos, uint8_t b) { return "code byte " + std::to_string(pos) + " (" + hexByte(b) + ")"; }
+} // namespace
+
+bool checkCode(std::span<const uint8_t> code, unsigned constantCount, unsigned inputCount,
+               CodeShape &shape, std::string &message) {
+  shape = {};
+  if (code.empty()) {
+    message = "the code is empty";
+    return false;
+  }
+  if (code.size() > kMaxCodeLength) {
+    message = "the code is longer than " + std::to_string(kMaxCodeLength) + " bytes";
+    return false;
+  }
+  // Pass 1: bytes and leaf indices.
+  for (size_t i = 0; i < code.size(); ++i) {
+    const uint8_t b = code[i];
+    const NodeInfo &info = nodeInfo(b);
+    unsigned index = b & 15;
+    switch (info.cls) {
+    case NodeClass::Invalid:
+      message = at(i, b) + " is not a node";
+      return false;
+    case NodeClass::WideTail:
+      message = at(i, b) + " is a wide tail without a wide leaf before it";
+      return false;
+    case NodeClass::WideConstant:
+    case NodeClass::WideInput:
+      if (i + 1 >= code.size() || nodeInfo(code[i + 1]).cls != NodeClass::WideTail) {
+        message = at(i, b) + " is a wide leaf without its tail";
+        return false;
+      }
+      index = (index << 4) | (code[i + 1] & 15u);
+      ++i;
+      [[fallthrough]];
+    case NodeClass::Constant:
+    case NodeClass::Input: {
+      const bool isConstant = info.cls == NodeClass::Constant || info.cls == NodeClass::WideConstant;
+      const unsigned limit = isConstant ? constantCount : inputCount;
+      if (index >= limit) {
+        message = at(i - (b >> 4 >= 8 ? 1 : 0), b) + " reads " + (isConstant ? ".c[" : ".i[") +
+                  std::to_string(index) + "] but the expression has " + std::to_string(limit) +
+                  (isConstant ? " constants" : " inputs");
+        return false;
+      }
+      break;
+    }
+    default:
+      break;
+    }
+  }
+  // Pass 2: one prefix tree; missing[d] = operands node d on the open path still needs.
+  unsigned missing[kMaxDepth];
+  unsigned open = 0;
+  bool complete = false;
+  for (size_t i = 0; i < code.size(); ++i) {
+    const uint8_t b = code[i];
+    const NodeInfo &info = nodeInfo(b);
+    if (complete) {
+      message = at(i, b) + " follows the end of the expression";
+      return false;
+    }
+    if (open + 1 > kMaxDepth) {
+      message = at(i, b) + " nests deeper than " + std::to_string(kMaxDepth);
+      return false;
+    }
+    ++shape.nodes;
+    if (open + 1 > shape.recursionDepth)
+      shape.recursionDepth = open + 1;
+    if (info.cls == NodeClass::WideConstant || info.cls == NodeClass::WideInput)
+      ++i; // the tail, checked in pass 1
+    if (info.arity > 0) {
+      missing[open++] = info.arity;
+      continue;
+    }
+    // A leaf completes itself and every open node it was the last operand of.
+    while (open > 0 && --missing[open - 1] == 0)
+      --open;
+    if (open == 0)
+      complete = true;
+  }
+  if (!complete) {
+    message = "the code ends before the expression is complete";
+    return false;
+  }
+  // Pass 3: the iterative VM's value stack, running backward.
+  unsigned depth = 0;
+  for (size_t i = code.size(); i-- > 0;) {
+    const NodeInfo &info = nodeInfo(code[i]);
+    if (info.cls == NodeClass::WideTail)
+      continue;
+    depth = depth - info.arity + 1; // pass 2 guarantees depth >= arity
+    if (depth > shape.stackDepth)
+      shape.stackDepth = depth;
+  }
+  if (shape.stackDepth > kMaxDepth) {
+    message = "the code needs a value stack of " + std::to_string(shape.stackDepth) +
+              ", more than " + std::to_string(kMaxDepth);
+    return false;
+  }
+  return true;
+}
+
+} // namespace rigc::format
