@@ -1,50 +1,78 @@
 //===- CompileCommand.cpp - rigc compile --------------------------------------===//
 //
 // Reads expression files, lowers them to IR, runs the optimization pipeline
-// (-O2 by default) and emits one of: the AST, textual IR, bytecode (.rigb),
-// C++ source, JSON or Graphviz. Nothing is written unless the whole run
-// succeeds.
+// (-O2 by default) and emits one of: the AST, textual IR, bytecode (.rigb,
+// the default), C++ source, JSON or Graphviz. Nothing is written unless the
+// whole run succeeds.
 //
 //===----------------------------------------------------------------------===//
 #include "tools/Commands.h"
 
+#include "backend/RigFile.h"
 #include "frontend/Frontend.h"
 #include "ir/Printer.h"
-#include "tools/ToolSupport.h"
-#if __has_include("tools/PassOptions.h")
-#include "tools/PassOptions.h"
-#define RIGC_HAVE_PASSES 1
-#endif
-#if __has_include("ir/Rig.h")
 #include "ir/Rig.h"
-#define RIGC_HAVE_RIG 1
+#include "passes/PassManager.h"
+#include "tools/PassOptions.h"
+#include "tools/ToolSupport.h"
+#if __has_include("backend/CppEmitter.h") && __has_include("backend/JsonEmitter.h") && \
+    __has_include("backend/DotEmitter.h")
+#include "backend/CppEmitter.h"
+#include "backend/DotEmitter.h"
+#include "backend/JsonEmitter.h"
+#define RIGC_HAVE_EMITTERS 1
 #endif
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <unistd.h>
 
 namespace rigc::tools {
 
 namespace {
 struct CompileOptions {
   std::vector<std::string> inputs;
-  std::string output = "-";
-  std::string emit = "ir";
+  std::string output;
+  std::string emit;
   bool stats = false;
   bool noWarnings = false;
-#ifdef RIGC_HAVE_PASSES
   PassFlags passes;
-#endif
 };
+
+/// Bytecode size of the rig at one optimization level, for --stats.
+bool bytecodeStats(const ir::Module &lowered, int level, bool strictFp,
+                   backend::RigFileStats &stats) {
+  ir::Module m = lowered;
+  passes::PassOptions options;
+  options.strictFp = strictFp;
+  passes::PassManager pm(options);
+  std::string error;
+  if (!pm.addPasses(passes::pipelineForLevel(level, strictFp), error))
+    return false;
+  SourceManager sm;
+  std::ostringstream quiet;
+  DiagnosticEngine diag(sm, quiet);
+  diag.setWarningsEnabled(false);
+  std::vector<uint8_t> bytes;
+  return pm.run(m, diag, quiet) && backend::writeRigFile(m, bytes, diag, &stats);
+}
 } // namespace
 
-static int runCompile(const CompileOptions &o) {
+static int runCompile(CompileOptions o) {
   SourceManager sm;
   DiagnosticEngine diag(sm, std::cerr);
   diag.setWarningsEnabled(!o.noWarnings);
+  if (o.emit.empty())
+    o.emit = "bytecode";
+  if (o.emit == "bytecode" && o.output.empty() && isatty(STDOUT_FILENO)) {
+    std::cerr << "rigc compile: error: bytecode is binary; give -o FILE.rigb, or --emit=ir to "
+                 "read the compiled program\n";
+    return 2;
+  }
 
   if (o.emit == "ast") {
     std::vector<ast::Expression> expressions;
@@ -62,26 +90,62 @@ static int runCompile(const CompileOptions &o) {
   ir::Module module;
   if (!loadExpressionFiles(o.inputs, sm, diag, module))
     return 1;
-#ifdef RIGC_HAVE_PASSES
-  if (o.stats)
+  ir::Module lowered;
+  if (o.stats) {
+    lowered = module;
     reportInstructionStats(module, o.passes, std::cerr);
+  }
   if (!runPasses(module, o.passes, diag, std::cerr))
     return 1;
-#endif
-#ifdef RIGC_HAVE_RIG
   // A cycle or a plug written twice is an error whatever is emitted.
   std::vector<size_t> order;
   if (!ir::orderByDependency(module, order, diag))
     return 1;
-#endif
   if (diag.errorCount() != 0)
     return 1;
 
   std::string text;
   if (o.emit == "ir") {
     text = ir::print(module);
-  } else {
-    std::cerr << "rigc compile: error: unknown --emit kind '" << o.emit << "'\n";
+  } else if (o.emit == "bytecode") {
+    std::vector<uint8_t> bytes;
+    backend::RigFileStats st;
+    if (!backend::writeRigFile(module, bytes, diag, &st))
+      return 1;
+    text.assign(bytes.begin(), bytes.end());
+    if (o.stats) {
+      std::fprintf(stderr, "bytecode: %zu expressions, %zu plugs\n", st.expressions, st.plugs);
+      std::fprintf(stderr, "  %-18s %12s %8s %10s\n", "level", "avg bytes", "max", "file");
+      for (int level = 0; level <= 2; ++level) {
+        backend::RigFileStats s;
+        if (bytecodeStats(lowered, level, o.passes.strictFp, s))
+          std::fprintf(stderr, "  -O%-16d %12.2f %8zu %10zu\n", level, s.averageCodeLength(),
+                       s.maxCodeLength, s.fileBytes);
+      }
+      std::fprintf(stderr, "  %-18s %12.2f %8zu %10zu\n", "written", st.averageCodeLength(),
+                   st.maxCodeLength, st.fileBytes);
+    }
+  }
+#ifdef RIGC_HAVE_EMITTERS
+  else if (o.emit == "cpp") {
+    std::ostringstream os;
+    if (!backend::emitCpp(module, os, diag, backend::CppOptions{}))
+      return 1;
+    text = os.str();
+  } else if (o.emit == "json") {
+    std::ostringstream os;
+    if (!backend::emitJson(module, os, diag))
+      return 1;
+    text = os.str();
+  } else if (o.emit == "dot") {
+    std::ostringstream os;
+    if (!backend::emitDot(module, os, diag))
+      return 1;
+    text = os.str();
+  }
+#endif
+  else {
+    std::cerr << "rigc compile: error: --emit=" << o.emit << " is not available in this build\n";
     return 2;
   }
   return writeOutput(o.output, text, diag) ? 0 : 1;
@@ -90,17 +154,17 @@ static int runCompile(const CompileOptions &o) {
 void addCompileCommand(CLI::App &app, int &exitCode) {
   auto opts = std::make_shared<CompileOptions>();
   CLI::App *cmd = app.add_subcommand(
-      "compile", "Compile expression files (.xml export, .expr Expression Editor text)");
+      "compile", "Compile expression files (.xml export, .expr Expression Editor text, .ma scene)");
   cmd->add_option("files", opts->inputs, "Expression files")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", opts->output, "Output file (default: stdout)");
-  cmd->add_option("--emit", opts->emit, "What to write: ast, ir")
-      ->check(CLI::IsMember({"ast", "ir"}));
+  cmd->add_option("--emit", opts->emit,
+                  "What to write: bytecode (default), ir, ast, cpp, json, dot")
+      ->check(CLI::IsMember({"bytecode", "ir", "ast", "cpp", "json", "dot"}));
   cmd->add_flag("--stats", opts->stats,
-                "Report instructions per expression at -O0, -O1, -O2 and per-pass counters");
+                "Report instructions per expression and bytecode sizes at -O0, -O1, -O2, and "
+                "per-pass counters");
   cmd->add_flag("-w,--no-warnings", opts->noWarnings, "Do not print warnings");
-#ifdef RIGC_HAVE_PASSES
   addPassFlags(*cmd, opts->passes, /*withOptLevels=*/true);
-#endif
   cmd->callback([opts, &exitCode] { exitCode = runCompile(*opts); });
 }
 

@@ -3,18 +3,24 @@
 // Evaluates a whole rig on plug values: `--inputs VALUES.json` maps plug names
 // to numbers; the result is a JSON object of every output plug, keys sorted.
 // Expressions run in dependency order, so an output that feeds another
-// expression's input is computed first. The rig is optimized like `compile`
-// (-O2 by default), so results can be compared across levels and engines.
+// expression's input is computed first. Sources are optimized like `compile`
+// (-O2 by default) so results can be compared across levels, and run on any
+// engine: the reference interpreter, either VM over the compiled bytecode,
+// or the generated C++ built with the system compiler. A compiled `.rigb`
+// runs on a VM. Every engine prints the same JSON.
 //
 //===----------------------------------------------------------------------===//
 #include "tools/Commands.h"
 
-#include "tools/ToolSupport.h"
-#if __has_include("tools/PassOptions.h")
-#include "tools/PassOptions.h"
-#define RIGC_HAVE_PASSES 1
-#endif
+#include "backend/RigFile.h"
 #include "ir/Rig.h"
+#include "tools/EngineRunner.h"
+#include "tools/PassOptions.h"
+#include "tools/ToolSupport.h"
+#if __has_include("backend/CppEngine.h")
+#include "backend/CppEngine.h"
+#define RIGC_HAVE_CPP_ENGINE 1
+#endif
 
 #include <CLI/CLI.hpp>
 
@@ -28,44 +34,77 @@ struct EvalOptions {
   std::vector<std::string> inputs;
   std::string values;
   std::string output = "-";
-  std::string engine = "interp";
-#ifdef RIGC_HAVE_PASSES
+  std::string engine;
   PassFlags passes;
-#endif
 };
 } // namespace
 
 static int runEval(const EvalOptions &o) {
   SourceManager sm;
   DiagnosticEngine diag(sm, std::cerr);
-  std::map<std::string, float> inputs;
+  std::map<std::string, float> inputs, outputs;
   if (!o.values.empty() && !readInputValues(o.values, sm, diag, inputs))
     return 1;
+
+  // A compiled rig: one .rigb file, evaluated by a VM.
+  if (o.inputs.size() == 1) {
+    std::vector<uint8_t> bytes;
+    if (!readBinaryFile(o.inputs[0], bytes, diag))
+      return 1;
+    if (looksLikeRigFile(bytes)) {
+      std::string engine = o.engine.empty() ? "vm-recursive" : o.engine;
+      if (engine != "vm-recursive" && engine != "vm-iterative") {
+        diag.errorInFile(o.inputs[0], "a compiled .rigb runs on --engine=vm-recursive or "
+                                      "vm-iterative, not '" + engine + "'");
+        return 1;
+      }
+      if (!evaluateRigWithVm(bytes, engine == "vm-recursive", inputs, outputs, diag))
+        return 1;
+      return writeOutput(o.output, formatOutputValues(outputs), diag) ? 0 : 1;
+    }
+  }
+
   ir::Module module;
   if (!loadExpressionFiles(o.inputs, sm, diag, module))
     return 1;
-#ifdef RIGC_HAVE_PASSES
   if (!runPasses(module, o.passes, diag, std::cerr))
     return 1;
+  std::string engine = o.engine.empty() ? "interp" : o.engine;
+  bool ok = false;
+  if (engine == "interp") {
+    ok = ir::evaluateRig(module, inputs, outputs, diag);
+  } else if (engine == "vm-recursive" || engine == "vm-iterative") {
+    std::vector<uint8_t> bytes;
+    ok = backend::writeRigFile(module, bytes, diag) &&
+         evaluateRigWithVm(bytes, engine == "vm-recursive", inputs, outputs, diag);
+  } else if (engine == "cpp") {
+#ifdef RIGC_HAVE_CPP_ENGINE
+    ok = backend::evaluateRigWithGeneratedCpp(module, inputs, outputs, diag);
+#else
+    diag.errorInFile("", "--engine=cpp is not available in this build");
 #endif
-  std::map<std::string, float> outputs;
-  if (!ir::evaluateRig(module, inputs, outputs, diag) || diag.errorCount() != 0)
+  }
+  if (!ok || diag.errorCount() != 0)
     return 1;
   return writeOutput(o.output, formatOutputValues(outputs), diag) ? 0 : 1;
 }
 
 void addEvalCommand(CLI::App &app, int &exitCode) {
   auto opts = std::make_shared<EvalOptions>();
-  CLI::App *cmd = app.add_subcommand("eval", "Evaluate a rig on plug values and print its outputs");
-  cmd->add_option("files", opts->inputs, "Expression files")->required()->check(CLI::ExistingFile);
+  CLI::App *cmd = app.add_subcommand(
+      "eval", "Evaluate a rig (expression files or a compiled .rigb) on plug values and print "
+              "its outputs");
+  cmd->add_option("files", opts->inputs, "Expression files, or one compiled .rigb")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--inputs", opts->values, "JSON object: plug name -> value")
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", opts->output, "Output file (default: stdout)");
-  cmd->add_option("--engine", opts->engine, "Evaluator: interp")
-      ->check(CLI::IsMember({"interp"}));
-#ifdef RIGC_HAVE_PASSES
+  cmd->add_option("--engine", opts->engine,
+                  "Evaluator: interp (default for sources), vm-recursive (default for .rigb), "
+                  "vm-iterative, cpp (builds and runs the generated C++)")
+      ->check(CLI::IsMember({"interp", "vm-recursive", "vm-iterative", "cpp"}));
   addPassFlags(*cmd, opts->passes, /*withOptLevels=*/true);
-#endif
   cmd->callback([opts, &exitCode] { exitCode = runEval(*opts); });
 }
 

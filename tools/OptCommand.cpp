@@ -10,10 +10,7 @@
 #include "ir/Parser.h"
 #include "ir/Printer.h"
 #include "ir/Verifier.h"
-#if __has_include("tools/PassOptions.h")
 #include "tools/PassOptions.h"
-#define RIGC_HAVE_PASSES 1
-#endif
 #include "tools/ToolSupport.h"
 
 #include <CLI/CLI.hpp>
@@ -28,17 +25,13 @@ struct OptOptions {
   std::string input;
   std::string output = "-";
   bool printPasses = false;
-#ifdef RIGC_HAVE_PASSES
   PassFlags passes;
-#endif
 };
 } // namespace
 
 static int runOpt(const OptOptions &o) {
   if (o.printPasses) {
-#ifdef RIGC_HAVE_PASSES
     printPassList(std::cout);
-#endif
     return 0;
   }
   if (o.input.empty()) {
@@ -56,10 +49,8 @@ static int runOpt(const OptOptions &o) {
   ir::Module module;
   if (!ir::parseModule(id, sm, diag, module) || !ir::verify(module, diag))
     return 1;
-#ifdef RIGC_HAVE_PASSES
   if (!runPasses(module, o.passes, diag, std::cerr))
     return 1;
-#endif
   if (diag.errorCount() != 0)
     return 1;
   return writeOutput(o.output, ir::print(module), diag) ? 0 : 1;
@@ -72,9 +63,7 @@ void addOptCommand(CLI::App &app, int &exitCode) {
   cmd->add_option("file", opts->input, "Textual IR file (.rir)");
   cmd->add_option("-o,--output", opts->output, "Output file (default: stdout)");
   cmd->add_flag("--print-passes", opts->printPasses, "List every pass with its description");
-#ifdef RIGC_HAVE_PASSES
   addPassFlags(*cmd, opts->passes, /*withOptLevels=*/false);
-#endif
   cmd->callback([opts, &exitCode] { exitCode = runOpt(*opts); });
 }
 

@@ -27,9 +27,7 @@ int main(int argc, char **argv) {
   rigc::tools::addCompileCommand(app, exitCode);
   rigc::tools::addOptCommand(app, exitCode);
   rigc::tools::addEvalCommand(app, exitCode);
-#if __has_include("tools/DisasmCommand.cpp")
   rigc::tools::addDisasmCommand(app, exitCode);
-#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp &e) {
