@@ -48,6 +48,9 @@ struct Expr {
   UnaryOp unaryOp = UnaryOp::Neg;
   BinaryOp binaryOp = BinaryOp::Add;
   std::vector<ExprPtr> operands; ///< Unary: 1, Binary: 2, Ternary: 3, Call: args
+  SourceLoc opLoc;            ///< Unary/Binary: the operator; Ternary: the '?'
+  unsigned length = 1;        ///< columns of the first token (Call: the name)
+  unsigned depth = 1;         ///< height of this subtree (the parser bounds it)
 
   explicit Expr(Kind k, SourceLoc l = {}) : kind(k), loc(l) {}
 };
@@ -71,8 +74,9 @@ struct Stmt {
   // Assign
   Target target = Target::Output;
   unsigned outputIndex = 0;   ///< Target::Output
-  std::string targetName;     ///< Target::Plug "Node.attr", Target::Local "$x"
+  std::string targetName;     ///< Target::Plug "Node.attr", Target::Local "$x"; Decl: "$x"
   SourceLoc targetLoc;
+  unsigned targetLength = 1;  ///< columns of the target token
   ExprPtr value;              ///< Assign, Decl (may be null for Decl)
   // Decl
   LocalType declType = LocalType::Float;

@@ -27,7 +27,8 @@ bool readXmlBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
 
 /// Expression Editor text with named plugs (`Node.attr`): every assigned plug
 /// becomes an output, every other plug an input, numbered by first appearance.
-/// `name` names the expression (the tools pass the file stem).
+/// The expression is named after its first output plug (sanitized), or `name`
+/// when it has none (the tools pass the file stem), as for XML without `id`.
 bool readExprBuffer(uint32_t fileId, const std::string &name, SourceManager &sm,
                     DiagnosticEngine &diag, std::vector<ast::Expression> &out);
 

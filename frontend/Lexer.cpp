@@ -344,6 +344,13 @@ private:
     }
     while (isIdentChar(peek()))
       ++pos_;
+    // `$v.x` (a vector component) stays one token so that the parser can
+    // reject it by name.
+    if (peek() == '.' && isIdentStart(peek(1))) {
+      ++pos_;
+      while (isIdentChar(peek()))
+        ++pos_;
+    }
     t = make(TokenKind::Local, begin);
     return true;
   }

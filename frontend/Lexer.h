@@ -30,7 +30,7 @@ enum class TokenKind {
   InputRef,    ///< .I[n]
   OutputRef,   ///< .O[n]
   Plug,        ///< Node.attr  Node.attr[3]  ns:node.attr  |grp|ctrl.attr
-  Local,       ///< $name
+  Local,       ///< $name (also `$v.x`, which the parser rejects)
   Identifier,  ///< function names and other bare words
   String,      ///< "..." (rejected by the parser)
   Backtick,    ///< ` (MEL command substitution, rejected)

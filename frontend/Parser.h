@@ -1,0 +1,36 @@
+//===- Parser.h - Pratt parser for Maya expression statements ---------------===//
+//
+// Parses the statements of one expression (internal `.I[n]`/`.O[n]` form or
+// Expression Editor form with `Node.attr` plugs; both are accepted here and the
+// readers decide which references their form allows). Built-in calls are
+// checked against the IR op table (name and arity). MEL constructs the runtime
+// cannot run are rejected by name. After an error the parser skips to the end
+// of the statement (`;` or the closing `}`) and continues, so one run reports
+// several errors; nesting deeper than kMaxNestingDepth is an error, never a
+// stack overflow.
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include "frontend/AST.h"
+#include "frontend/Lexer.h"
+
+#include <vector>
+
+namespace rigc::frontend {
+
+/// Parenthesis / unary / statement nesting the parser recurses through.
+constexpr unsigned kMaxNestingDepth = 200;
+/// Height of an expression tree (long left-associative chains such as
+/// `a+b+c+...` are built without recursion but later walked recursively).
+constexpr unsigned kMaxTreeDepth = 2000;
+
+/// Tokenizes and parses `src`, appending its statements to `out`. Returns
+/// false when any error (lexical or syntactic) was diagnosed.
+bool parseStatements(const TextSource &src, const SourceManager &sm, DiagnosticEngine &diag,
+                     std::vector<ast::StmtPtr> &out);
+
+/// The parameter names of a built-in, for arity errors: "min, max, value".
+std::string builtinParameters(std::string_view name, unsigned arity);
+
+} // namespace rigc::frontend
