@@ -32,7 +32,8 @@ struct Expr {
     Number,   ///< 3, 2.5, .5, 1e-3; isInt when written without '.' or exponent
     Input,    ///< .I[index]
     Output,   ///< .O[index] read as a value (an error the checker reports)
-    Plug,     ///< Node.attr (Expression Editor form, before resolution)
+    Plug,     ///< Node.attr (Expression Editor form, before resolution), or the
+              ///< `time` / `frame` keyword (name "time" / "frame", isTimeKeyword)
     Local,    ///< $name
     Unary,
     Binary,
@@ -43,6 +44,7 @@ struct Expr {
   SourceLoc loc;
   double number = 0;          ///< Number
   bool isInt = false;         ///< Number: MEL int literal
+  bool isTimeKeyword = false; ///< Plug: `time` or `frame`, an input the caller supplies
   unsigned index = 0;         ///< Input / Output
   std::string name;           ///< Plug: "Node.attr"; Local: "$x"; Call: "clamp"
   UnaryOp unaryOp = UnaryOp::Neg;

@@ -527,6 +527,7 @@ ast::ExprPtr scaled(ast::ExprPtr e, double factor) {
 
 struct Rewrite {
   const MayaExpressionNode &node;
+  std::vector<std::string> &inputs;      ///< the expression's input plugs
   const std::vector<unsigned> &newIndex; ///< connected input -> compacted index
   DiagnosticEngine &diag;
   bool ok = true;
@@ -537,6 +538,16 @@ struct Rewrite {
 void rewriteInputs(ast::ExprPtr &e, Rewrite &rw) {
   if (!e)
     return;
+  if (e->kind == ast::Expr::Kind::Plug && e->isTimeKeyword) {
+    // The scene time: an input plug named `time` / `frame` that the caller
+    // supplies (in Maya it is :time1.outTime, wired to the node's .time).
+    auto it = std::find(rw.inputs.begin(), rw.inputs.end(), e->name);
+    e->kind = ast::Expr::Kind::Input;
+    e->index = static_cast<unsigned>(it - rw.inputs.begin());
+    if (it == rw.inputs.end())
+      rw.inputs.push_back(e->name);
+    return;
+  }
   if (e->kind == ast::Expr::Kind::Plug) {
     rw.diag.error(e->loc, "plug '" + e->name + "' in the internal text of expression '" +
                               rw.node.name + "': .ixp reads inputs as .I[n]",
@@ -649,7 +660,7 @@ bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &d
       newIndex[k] = static_cast<unsigned>(e.inputs.size());
       e.inputs.push_back(node.inputs[k].plug);
     }
-    Rewrite rw{node, newIndex, diag};
+    Rewrite rw{node, e.inputs, newIndex, diag};
     for (ast::StmtPtr &s : e.body)
       rewriteStatement(s, rw);
     if (!rw.ok) {

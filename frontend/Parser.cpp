@@ -369,6 +369,8 @@ private:
       break;
     case TokenKind::KwTime:
     case TokenKind::KwFrame:
+      message = "cannot assign to '" + t.text + "': the scene time is an input";
+      break;
     case TokenKind::String:
     case TokenKind::Backtick:
     case TokenKind::VectorOpen:
@@ -715,10 +717,16 @@ private:
       return inner;
     }
     case TokenKind::KwTime:
-    case TokenKind::KwFrame:
-      error(t, "'" + t.text + "' is not supported: rig expressions are evaluated on a pose and "
-                              "must not depend on the scene time");
-      return nullptr;
+    case TokenKind::KwFrame: {
+      // The scene time is an input like any other: the caller supplies the
+      // plugs `time` (seconds) and `frame` (docs/language.md, "Time").
+      advance();
+      auto e = std::make_unique<Expr>(Expr::Kind::Plug, t.loc);
+      e->name = t.kind == TokenKind::KwTime ? "time" : "frame";
+      e->isTimeKeyword = true;
+      e->length = static_cast<unsigned>(t.text.size());
+      return e;
+    }
     case TokenKind::String:
       error(t, "strings are not supported: the runtime computes numbers only");
       return nullptr;

@@ -101,6 +101,7 @@ std::string defaultName(const ast::Expression &e, const std::string &fallback) {
 /// from the highest index used (keeping any larger size already set).
 void checkInternalForm(ast::Expression &e, DiagnosticEngine &diag, bool &ok) {
   size_t numInputs = e.inputs.size(), numOutputs = e.outputs.size();
+  std::vector<Expr *> timeReads;
   for (ast::StmtPtr &s : e.body) {
     forEachStmt(*s, [&](Stmt &st) {
       if (st.kind != Stmt::Kind::Assign)
@@ -114,7 +115,11 @@ void checkInternalForm(ast::Expression &e, DiagnosticEngine &diag, bool &ok) {
       }
     });
     forEachExpr(*s, [&](Expr &ex) {
-      if (ex.kind == Expr::Kind::Plug) {
+      if (ex.kind == Expr::Kind::Plug && ex.isTimeKeyword) {
+        // `time` / `frame` read the input plug of that name, appended after
+        // the .I[n] inputs once the highest index is known (below).
+        timeReads.push_back(&ex);
+      } else if (ex.kind == Expr::Kind::Plug) {
         diag.error(ex.loc, "named plug '" + ex.name + "' in internal expression text: internal "
                            "text reads inputs as .I[n]", ex.length);
         ok = false;
@@ -124,6 +129,13 @@ void checkInternalForm(ast::Expression &e, DiagnosticEngine &diag, bool &ok) {
     });
   }
   e.inputs.resize(numInputs);
+  for (Expr *ex : timeReads) {
+    auto it = std::find(e.inputs.begin() + numInputs, e.inputs.end(), ex->name);
+    ex->kind = Expr::Kind::Input;
+    ex->index = static_cast<unsigned>(it - e.inputs.begin());
+    if (it == e.inputs.end())
+      e.inputs.push_back(ex->name);
+  }
   e.outputs.resize(numOutputs);
   e.init.resize(numOutputs, 0.0);
 }

@@ -24,6 +24,7 @@
 #include <map>
 #include <random>
 #include <regex>
+#include <sstream>
 
 namespace {
 
@@ -46,6 +47,7 @@ const std::vector<std::pair<std::string, std::regex>> &documentedReasons() {
       {"increment/decrement", std::regex("'(\\+\\+|--)'.* not supported")},
       {"array", std::regex("array.* not supported")},
       {"unknown function", std::regex("unknown function")},
+      {"bare attribute name", std::regex("unknown name '.*': write plugs as Node.attribute")},
   };
   return reasons;
 }
@@ -56,6 +58,23 @@ std::string firstError(const std::string &diagnostics) {
     return diagnostics;
   auto end = diagnostics.find('\n', at);
   return diagnostics.substr(at + 7, end == std::string::npos ? std::string::npos : end - at - 7);
+}
+
+bool compileUserText(const std::string &text, const std::string &name, rigc::ir::Module &m,
+                     std::string &errors) {
+  rigc::SourceManager sm;
+  std::ostringstream os;
+  rigc::DiagnosticEngine diag(sm, os);
+  uint32_t id = sm.addBuffer(name + ".expr", text);
+  std::vector<rigc::ast::Expression> exprs;
+  bool ok = rigc::frontend::readExprBuffer(id, name, sm, diag, exprs);
+  for (const auto &e : exprs) {
+    rigc::ir::Function f;
+    ok = ok && rigc::frontend::lowerToIR(e, diag, f);
+    m.functions.push_back(std::move(f));
+  }
+  errors = os.str();
+  return ok && diag.errorCount() == 0 && m.functions.size() == 1;
 }
 
 TEST(RealMaya, EveryExpressionCompilesOrIsRejectedForADocumentedReason) {
@@ -72,12 +91,18 @@ TEST(RealMaya, EveryExpressionCompilesOrIsRejectedForADocumentedReason) {
     if (line.empty())
       continue;
     auto j = nlohmann::json::parse(line);
-    std::string name = j.value("name", "expr");
+    std::string name = j["name"].is_string() ? j["name"].get<std::string>() : "expr";
     std::string ixp = j.at("ixp").get<std::string>();
     ++total;
     rigc::ir::Module m;
     std::string errors;
-    if (!rigc::frontend::compileInternalText(ixp, m, &errors, rigc::ir::sanitizeName(name))) {
+    // Records from MEL scripts (`expression -s "..."`) hold the Expression
+    // Editor form, with named plugs; the rest hold the node's internal text.
+    bool userForm = j.value("form", "ixp") != "ixp";
+    bool compiledOk = userForm ? compileUserText(ixp, name, m, errors)
+                               : rigc::frontend::compileInternalText(
+                                     ixp, m, &errors, rigc::ir::sanitizeName(name));
+    if (!compiledOk) {
       std::string reason = firstError(errors);
       bool documented = false;
       for (const auto &[label, re] : documentedReasons()) {
