@@ -66,6 +66,12 @@ ir::Module readCorpus(const std::string &path, std::vector<std::vector<float>> &
       for (const nlohmann::json &v : record["inputs"])
         values.push_back(v.is_number() ? v.get<float>() : 0.0f);
     values.resize(one.functions[0].inputs.size(), 0.0f);
+    // `time` and `frame` read the one scene-time plug every expression
+    // shares; give each function its own so the per-function inputs below
+    // stay independent.
+    for (ir::InputDecl &in : one.functions[0].inputs)
+      if (in.plug == "time" || in.plug == "frame")
+        in.plug = one.functions[0].name + "." + in.plug;
     inputs.push_back(values);
     module.functions.push_back(std::move(one.functions[0]));
   }
