@@ -597,6 +597,67 @@ void rewriteStatement(ast::StmtPtr &s, Rewrite &rw) {
 
 } // namespace
 
+bool expressionFromNode(MayaExpressionNode node, uint32_t fileId, SourceManager &sm,
+                        DiagnosticEngine &diag, ast::Expression &e) {
+  e.name = node.name;
+  e.loc = node.loc;
+  e.fileId = fileId;
+  e.text = node.ixp;
+  TextSource src;
+  src.fileId = fileId;
+  src.text = node.ixp;
+  src.rawOffsets = node.ixpOffsets;
+  if (!parseStatements(src, sm, diag, e.body)) {
+    return false;
+  }
+  unsigned maxOut = 0;
+  bool anyOut = false;
+  std::function<void(const ast::StmtPtr &)> scanOutputs = [&](const ast::StmtPtr &s) {
+    if (!s)
+      return;
+    if (s->kind == ast::Stmt::Kind::Assign && s->target == ast::Stmt::Target::Output) {
+      maxOut = std::max(maxOut, s->outputIndex);
+      anyOut = true;
+    }
+    scanOutputs(s->then);
+    scanOutputs(s->otherwise);
+    for (const ast::StmtPtr &b : s->body)
+      scanOutputs(b);
+  };
+  for (const ast::StmtPtr &s : e.body)
+    scanOutputs(s);
+  size_t numOutputs = anyOut ? maxOut + 1 : 0;
+  if (node.outputs.size() < numOutputs)
+    node.outputs.resize(numOutputs);
+  for (size_t k = 0; k < node.outputs.size(); ++k) {
+    MayaExpressionNode::Output &o = node.outputs[k];
+    if (o.plug.empty())
+      o.plug = node.name + ".output[" + std::to_string(k) + "]";
+    for (const std::string &extra : o.extraPlugs)
+      diag.warning(node.loc, "expression '" + node.name + "': .O[" + std::to_string(k) +
+                                 "] also drives '" + extra +
+                                 "'; only its first destination '" + o.plug + "' is compiled");
+    e.outputs.push_back(o.plug);
+    e.init.push_back(0.0);
+  }
+  // Only connected inputs stay inputs; they are renumbered densely so that
+  // the compiled rig asks for no value it does not read.
+  std::vector<unsigned> newIndex(node.inputs.size(), 0);
+  for (size_t k = 0; k < node.inputs.size(); ++k) {
+    if (node.inputs[k].plug.empty())
+      continue;
+    newIndex[k] = static_cast<unsigned>(e.inputs.size());
+    e.inputs.push_back(node.inputs[k].plug);
+  }
+  Rewrite rw{node, e.inputs, newIndex, diag};
+  for (ast::StmtPtr &s : e.body)
+    rewriteStatement(s, rw);
+  if (!rw.ok) {
+    return false;
+  }
+  return true;
+}
+
 bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
                          std::vector<ast::Expression> &out) {
   std::vector<MayaExpressionNode> nodes;
@@ -609,61 +670,7 @@ bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &d
       continue;
     }
     ast::Expression e;
-    e.name = node.name;
-    e.loc = node.loc;
-    e.fileId = fileId;
-    e.text = node.ixp;
-    TextSource src;
-    src.fileId = fileId;
-    src.text = node.ixp;
-    src.rawOffsets = node.ixpOffsets;
-    if (!parseStatements(src, sm, diag, e.body)) {
-      ok = false;
-      continue;
-    }
-    unsigned maxOut = 0;
-    bool anyOut = false;
-    std::function<void(const ast::StmtPtr &)> scanOutputs = [&](const ast::StmtPtr &s) {
-      if (!s)
-        return;
-      if (s->kind == ast::Stmt::Kind::Assign && s->target == ast::Stmt::Target::Output) {
-        maxOut = std::max(maxOut, s->outputIndex);
-        anyOut = true;
-      }
-      scanOutputs(s->then);
-      scanOutputs(s->otherwise);
-      for (const ast::StmtPtr &b : s->body)
-        scanOutputs(b);
-    };
-    for (const ast::StmtPtr &s : e.body)
-      scanOutputs(s);
-    size_t numOutputs = anyOut ? maxOut + 1 : 0;
-    if (node.outputs.size() < numOutputs)
-      node.outputs.resize(numOutputs);
-    for (size_t k = 0; k < node.outputs.size(); ++k) {
-      MayaExpressionNode::Output &o = node.outputs[k];
-      if (o.plug.empty())
-        o.plug = node.name + ".output[" + std::to_string(k) + "]";
-      for (const std::string &extra : o.extraPlugs)
-        diag.warning(node.loc, "expression '" + node.name + "': .O[" + std::to_string(k) +
-                                   "] also drives '" + extra +
-                                   "'; only its first destination '" + o.plug + "' is compiled");
-      e.outputs.push_back(o.plug);
-      e.init.push_back(0.0);
-    }
-    // Only connected inputs stay inputs; they are renumbered densely so that
-    // the compiled rig asks for no value it does not read.
-    std::vector<unsigned> newIndex(node.inputs.size(), 0);
-    for (size_t k = 0; k < node.inputs.size(); ++k) {
-      if (node.inputs[k].plug.empty())
-        continue;
-      newIndex[k] = static_cast<unsigned>(e.inputs.size());
-      e.inputs.push_back(node.inputs[k].plug);
-    }
-    Rewrite rw{node, e.inputs, newIndex, diag};
-    for (ast::StmtPtr &s : e.body)
-      rewriteStatement(s, rw);
-    if (!rw.ok) {
+    if (!expressionFromNode(node, fileId, sm, diag, e)) {
       ok = false;
       continue;
     }

@@ -65,8 +65,13 @@ struct MayaExpressionNode {
 bool scanMayaAscii(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &diag,
                    std::vector<MayaExpressionNode> &out);
 
-/// Scans and parses: one ast::Expression per expression node, unit factors
-/// and stored constants folded in.
+/// Parses one scanned node into an expression, unit factors and stored
+/// constants folded in. Returns false after diagnosing.
+bool expressionFromNode(MayaExpressionNode node, uint32_t fileId, SourceManager &sm,
+                        DiagnosticEngine &diag, ast::Expression &e);
+
+/// Scans and parses: one ast::Expression per expression node (nodes that do
+/// not parse are diagnosed and left out; the result is then false).
 bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
                          std::vector<ast::Expression> &out);
 

@@ -601,6 +601,13 @@ private:
         error(opTok, "'=' assigns and cannot be used inside an expression; write '==' to compare");
         return nullptr;
       }
+      if (opTok.kind == TokenKind::PlusPlus || opTok.kind == TokenKind::MinusMinus) {
+        // Postfix `$x++` inside an expression changes $x while it is read:
+        // the runtime computes values without side effects.
+        error(opTok, "'" + opTok.text + "' (increment/decrement) is not supported in an "
+                     "expression; write '$x = $x " + opTok.text[0] + " 1;' as its own statement");
+        return nullptr;
+      }
       if (opTok.kind == TokenKind::Caret) {
         error(opTok, "'^' is the vector cross product in MEL; vectors are not supported (use "
                      "pow(base, exponent) for powers)");

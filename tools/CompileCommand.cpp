@@ -10,6 +10,7 @@
 
 #include "backend/RigFile.h"
 #include "frontend/Frontend.h"
+#include "frontend/MayaAscii.h"
 #include "ir/Printer.h"
 #include "ir/Rig.h"
 #include "passes/PassManager.h"
@@ -40,8 +41,106 @@ struct CompileOptions {
   std::string emit;
   bool stats = false;
   bool noWarnings = false;
+  bool list = false;
   PassFlags passes;
 };
+
+std::string formatFactor(double f) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "x%.9g", f);
+  return buf;
+}
+
+/// First line of the first error in a diagnostics text.
+std::string firstError(const std::string &text) {
+  size_t at = text.find(": error: ");
+  if (at == std::string::npos)
+    return text.substr(0, text.find('\n'));
+  size_t start = text.rfind('\n', at);
+  start = start == std::string::npos ? 0 : start + 1;
+  return text.substr(start, text.find('\n', at) - start);
+}
+
+/// `rigc compile --list`: every expression node of each scene with its
+/// wiring and whether it compiles (the reason where not). Other formats list
+/// their expressions the same way.
+int listExpressions(const CompileOptions &o) {
+  SourceManager sm;
+  DiagnosticEngine diag(sm, std::cerr);
+  std::ostringstream os;
+  unsigned compiled = 0, rejected = 0;
+  auto status = [&](const std::string &errors, bool ok) {
+    if (ok) {
+      ++compiled;
+      return std::string("compiled");
+    }
+    ++rejected;
+    return "rejected: " + firstError(errors);
+  };
+  for (const std::string &path : o.inputs) {
+    std::string ext = path.size() > 3 ? path.substr(path.size() - 3) : "";
+    if (ext != ".ma") {
+      std::ostringstream errs;
+      DiagnosticEngine quiet(sm, errs);
+      std::vector<ast::Expression> exprs;
+      bool ok = frontend::readFile(path, sm, quiet, exprs);
+      os << path << ": " << exprs.size() << " expressions\n";
+      for (const ast::Expression &e : exprs) {
+        std::ostringstream lowerErrs;
+        DiagnosticEngine d(sm, lowerErrs);
+        ir::Function f;
+        bool lowered = frontend::lowerToIR(e, d, f);
+        os << "  " << e.name << "  " << status(lowerErrs.str(), lowered) << "\n";
+        for (size_t k = 0; k < e.inputs.size(); ++k)
+          os << "    in[" << k << "]  " << e.inputs[k] << "\n";
+        for (size_t k = 0; k < e.outputs.size(); ++k)
+          os << "    out[" << k << "] " << e.outputs[k] << "\n";
+      }
+      if (!ok)
+        os << "  (not every expression could be read: " << firstError(errs.str()) << ")\n";
+      continue;
+    }
+    std::string error;
+    uint32_t id = sm.addFile(path, error);
+    if (id == 0) {
+      diag.errorInFile(path, error);
+      return 1;
+    }
+    std::vector<frontend::MayaExpressionNode> nodes;
+    if (!frontend::scanMayaAscii(id, sm, diag, nodes))
+      return 1;
+    os << path << ": " << nodes.size() << " expression nodes\n";
+    for (const frontend::MayaExpressionNode &node : nodes) {
+      std::ostringstream errs;
+      DiagnosticEngine d(sm, errs);
+      d.setWarningsEnabled(false);
+      ast::Expression e;
+      ir::Function f;
+      bool ok = node.hasIxp && frontend::expressionFromNode(node, id, sm, d, e) &&
+                frontend::lowerToIR(e, d, f);
+      std::string why = node.hasIxp ? errs.str() : "no .ixp text";
+      os << "  " << node.name << "  (line " << node.loc.line << ")  " << status(why, ok) << "\n";
+      for (size_t k = 0; k < node.inputs.size(); ++k) {
+        const auto &in = node.inputs[k];
+        os << "    in[" << k << "]  ";
+        if (!in.plug.empty())
+          os << in.plug << (in.factor != 1.0 ? "  " + formatFactor(in.factor) : "");
+        else
+          os << "= " << (in.constant ? *in.constant : 0.0) << (in.constant ? "" : " (unset)");
+        os << "\n";
+      }
+      for (size_t k = 0; k < node.outputs.size(); ++k) {
+        const auto &out = node.outputs[k];
+        os << "    out[" << k << "] " << (out.plug.empty() ? "(unconnected)" : out.plug)
+           << (out.factor != 1.0 ? "  " + formatFactor(out.factor) : "") << "\n";
+      }
+      if (node.timeConnected)
+        os << "    time  connected (`time` and `frame` are inputs the caller supplies)\n";
+    }
+  }
+  os << compiled << " compiled, " << rejected << " rejected\n";
+  return writeOutput(o.output, os.str(), diag) ? 0 : 1;
+}
 
 /// Bytecode size of the rig at one optimization level, for --stats.
 bool bytecodeStats(const ir::Module &lowered, int level, bool strictFp,
@@ -63,6 +162,8 @@ bool bytecodeStats(const ir::Module &lowered, int level, bool strictFp,
 } // namespace
 
 static int runCompile(CompileOptions o) {
+  if (o.list)
+    return listExpressions(o);
   SourceManager sm;
   DiagnosticEngine diag(sm, std::cerr);
   diag.setWarningsEnabled(!o.noWarnings);
@@ -164,6 +265,9 @@ void addCompileCommand(CLI::App &app, int &exitCode) {
                 "Report instructions per expression and bytecode sizes at -O0, -O1, -O2, and "
                 "per-pass counters");
   cmd->add_flag("-w,--no-warnings", opts->noWarnings, "Do not print warnings");
+  cmd->add_flag("--list", opts->list,
+                "List the expression nodes found (inputs, outputs, unit conversions) and whether "
+                "each compiles, with the reason where not; writes no compiled output");
   addPassFlags(*cmd, opts->passes, /*withOptLevels=*/true);
   cmd->callback([opts, &exitCode] { exitCode = runCompile(*opts); });
 }
