@@ -17,5 +17,7 @@ void addCompileCommand(CLI::App &app, int &exitCode); // tools/CompileCommand.cp
 void addOptCommand(CLI::App &app, int &exitCode);     // tools/OptCommand.cpp
 void addEvalCommand(CLI::App &app, int &exitCode);    // tools/EvalCommand.cpp
 void addDisasmCommand(CLI::App &app, int &exitCode);  // tools/DisasmCommand.cpp
+void addPoseCommand(CLI::App &app, int &exitCode);    // tools/PoseCommand.cpp
 
 } // namespace rigc::tools
+/root/.pyenv/libexec/pyenv-hooks: line 24: enable: cannot open shared object /root/.pyenv/libexec/pyenv-realpath.dylib: /root/.pyenv/libexec/pyenv-realpath.dylib: cannot open shared object file: No such file or directory

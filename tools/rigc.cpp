@@ -10,6 +10,8 @@
 //===----------------------------------------------------------------------===//
 #include "tools/Commands.h"
 
+#include "rigc/Format.h"
+
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -22,12 +24,17 @@ int main(int argc, char **argv) {
   CLI::App app{"rigc: compiles Maya rig expressions into compact bytecode or C++ for a game "
                "engine's runtime"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("rigc ") + RIGC_VERSION);
+  app.set_version_flag("--version", std::string("rigc ") + RIGC_VERSION +
+                                        "\nwrites .rigb bytecode format version " +
+                                        std::to_string(rigc::format::kVersion));
   int exitCode = 0;
   rigc::tools::addCompileCommand(app, exitCode);
   rigc::tools::addOptCommand(app, exitCode);
   rigc::tools::addEvalCommand(app, exitCode);
   rigc::tools::addDisasmCommand(app, exitCode);
+#if __has_include("tools/PoseCommand.cpp")
+  rigc::tools::addPoseCommand(app, exitCode);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp &e) {
