@@ -27,8 +27,8 @@ struct Word {
 
 class Scanner {
 public:
-  Scanner(uint32_t fileId, const std::string &text, DiagnosticEngine &diag)
-      : fileId_(fileId), text_(text), diag_(diag) {}
+  Scanner(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &diag)
+      : fileId_(fileId), sm_(sm), text_(sm.text(fileId)), diag_(diag) {}
 
   bool atEnd() {
     skipSpaceAndComments();
@@ -87,19 +87,7 @@ public:
     }
   }
 
-  SourceLoc locationOf(size_t offset) const {
-    // Line starts are counted lazily: scenes are large and errors rare.
-    SourceLoc loc{fileId_, 1, 1};
-    for (size_t i = 0; i < offset && i < text_.size(); ++i) {
-      if (text_[i] == '\n') {
-        ++loc.line;
-        loc.column = 1;
-      } else {
-        ++loc.column;
-      }
-    }
-    return loc;
-  }
+  SourceLoc locationOf(size_t offset) const { return sm_.locForOffset(fileId_, offset); }
 
 private:
   static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
@@ -156,6 +144,7 @@ private:
   }
 
   uint32_t fileId_;
+  const SourceManager &sm_;
   const std::string &text_;
   DiagnosticEngine &diag_;
   size_t pos_ = 0;
@@ -286,13 +275,12 @@ std::string normalizePlugName(std::string_view plug) {
 bool scanMayaAscii(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &diag,
                    std::vector<MayaExpressionNode> &out) {
   const std::string &text = sm.text(fileId);
-  Scanner scan(fileId, text, diag);
+  Scanner scan(fileId, sm, diag);
   std::unordered_map<std::string, SceneNode> nodes; // expression and unitConversion nodes
   std::vector<std::pair<std::string, std::string>> connections;
   std::string current;     // the node setAttr applies to
   bool currentKept = false;
   unsigned errorsBefore = diag.errorCount();
-  size_t firstExpression = out.size();
 
   while (!scan.atEnd()) {
     size_t at;
@@ -438,13 +426,15 @@ bool scanMayaAscii(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &d
     return true;
   };
 
-  for (size_t k = firstExpression; k < out.size(); ++k) {
-    MayaExpressionNode &e = out[k];
+  // One pass over the wires into expression nodes, one over the wires out of
+  // them: linear in the number of connections, however large the scene.
+  {
     for (const auto &[dst, src] : byDest) {
       std::string_view attr;
       SceneNode *n = nodeOf(dst, attr);
-      if (!n || n->type != "expression" || out[n->expressionIndex].name != e.name)
+      if (!n || n->type != "expression")
         continue;
+      MayaExpressionNode &e = out[n->expressionIndex];
       unsigned index;
       if (attr == "tim" || attr == "time") {
         e.timeConnected = true;
@@ -474,9 +464,9 @@ bool scanMayaAscii(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &d
       std::string_view attr;
       SceneNode *n = nodeOf(src, attr);
       unsigned index;
-      if (!n || n->type != "expression" || out[n->expressionIndex].name != e.name ||
-          !indexedAttr(attr, "out", "output", index))
+      if (!n || n->type != "expression" || !indexedAttr(attr, "out", "output", index))
         continue;
+      MayaExpressionNode &e = out[n->expressionIndex];
       if (e.outputs.size() <= index)
         e.outputs.resize(index + 1);
       std::string plug = dst;

@@ -20,4 +20,3 @@ void addDisasmCommand(CLI::App &app, int &exitCode);  // tools/DisasmCommand.cpp
 void addPoseCommand(CLI::App &app, int &exitCode);    // tools/PoseCommand.cpp
 
 } // namespace rigc::tools
-/root/.pyenv/libexec/pyenv-hooks: line 24: enable: cannot open shared object /root/.pyenv/libexec/pyenv-realpath.dylib: /root/.pyenv/libexec/pyenv-realpath.dylib: cannot open shared object file: No such file or directory

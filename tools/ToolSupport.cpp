@@ -76,20 +76,6 @@ bool writeOutput(const std::string &path, const std::string &data, DiagnosticEng
   return true;
 }
 
-/// 1-based line and column of a byte offset.
-static SourceLoc locationOf(uint32_t fileId, const std::string &text, size_t offset) {
-  SourceLoc loc{fileId, 1, 1};
-  for (size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++loc.line;
-      loc.column = 1;
-    } else {
-      ++loc.column;
-    }
-  }
-  return loc;
-}
-
 bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
                      std::map<std::string, float> &values) {
   std::string error;
@@ -108,11 +94,11 @@ bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngin
     std::string msg = e.what();
     if (auto pos = msg.find("syntax error"); pos != std::string::npos)
       msg = msg.substr(pos);
-    diag.error(locationOf(id, text, offset), "invalid JSON: " + msg);
+    diag.error(sm.locForOffset(id, offset), "invalid JSON: " + msg);
     return false;
   }
   if (!doc.is_object()) {
-    diag.error(locationOf(id, text, text.find_first_not_of(" \t\r\n\xEF\xBB\xBF")),
+    diag.error(sm.locForOffset(id, text.find_first_not_of(" \t\r\n\xEF\xBB\xBF")),
                "expected a JSON object mapping plug names to numbers");
     return false;
   }
@@ -121,7 +107,7 @@ bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngin
     if (!it.value().is_number()) {
       // nlohmann keeps no positions; find the key's first occurrence instead.
       size_t at = text.find("\"" + it.key() + "\"");
-      SourceLoc loc = at == std::string::npos ? SourceLoc{id, 0, 0} : locationOf(id, text, at);
+      SourceLoc loc = at == std::string::npos ? SourceLoc{id, 0, 0} : sm.locForOffset(id, at);
       diag.error(loc, "value of '" + it.key() + "' must be a number, not " +
                           std::string(it.value().type_name()),
                  static_cast<unsigned>(it.key().size() + 2));
