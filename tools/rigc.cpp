@@ -4,6 +4,7 @@
 //   rigc opt FILE.rir        run passes over textual IR, like LLVM's opt
 //   rigc eval FILE...        evaluate a rig on plug values
 //   rigc disasm FILE.rigb    compiled rig as readable text
+//   rigc pose RIG.json       pose a character: animation matrices in, render pose out
 //
 // Exit codes: 0 success, 1 input errors (diagnosed on stderr), 2 usage errors.
 //
@@ -32,9 +33,7 @@ int main(int argc, char **argv) {
   rigc::tools::addOptCommand(app, exitCode);
   rigc::tools::addEvalCommand(app, exitCode);
   rigc::tools::addDisasmCommand(app, exitCode);
-#if __has_include("tools/PoseCommand.cpp")
   rigc::tools::addPoseCommand(app, exitCode);
-#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp &e) {

@@ -1,0 +1,446 @@
+//===- RigDescription.cpp - rig and pose JSON readers with located errors ---===//
+//
+// nlohmann::json parses (and reports syntax errors at their byte); a small
+// locator then walks the already valid text along a JSON path (keys and
+// array indices) to find where a value starts, so a semantic error such as an
+// unknown rotate order points at that value's line and column.
+//
+//===----------------------------------------------------------------------===//
+#include "frontend/RigDescription.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <variant>
+
+namespace rigc::frontend {
+
+namespace {
+
+using json = nlohmann::json;
+using PathStep = std::variant<std::string, size_t>;
+using JsonPath = std::vector<PathStep>;
+
+/// Finds where the value at a JSON path starts in well-formed JSON text.
+class JsonLocator {
+public:
+  explicit JsonLocator(const std::string &text) : t_(text) {}
+
+  size_t find(const JsonPath &path) const {
+    size_t pos = ws(0);
+    for (const PathStep &step : path) {
+      if (pos >= t_.size())
+        return std::string::npos;
+      if (const std::string *key = std::get_if<std::string>(&step)) {
+        if (t_[pos] != '{')
+          return std::string::npos;
+        pos = ws(pos + 1);
+        size_t found = std::string::npos;
+        while (pos < t_.size() && t_[pos] == '"') {
+          size_t keyEnd = skipString(pos);
+          std::string raw = t_.substr(pos + 1, keyEnd - pos - 2);
+          pos = ws(ws(keyEnd) + 1); // past ':'
+          if (raw == *key)
+            found = pos; // keep the last, as nlohmann does for duplicate keys
+          pos = ws(skipValue(pos));
+          if (pos < t_.size() && t_[pos] == ',')
+            pos = ws(pos + 1);
+        }
+        if (found == std::string::npos)
+          return found;
+        pos = found;
+      } else {
+        size_t index = std::get<size_t>(step);
+        if (t_[pos] != '[')
+          return std::string::npos;
+        pos = ws(pos + 1);
+        for (size_t i = 0; i < index; ++i) {
+          pos = ws(skipValue(pos));
+          if (pos >= t_.size() || t_[pos] != ',')
+            return std::string::npos;
+          pos = ws(pos + 1);
+        }
+      }
+    }
+    return pos;
+  }
+
+  /// Where the key of the member at `path` (ending in a key) starts: back from
+  /// the value over ':' and the quoted key.
+  size_t findKey(const JsonPath &path) const {
+    size_t p = find(path);
+    if (p == std::string::npos || p == 0)
+      return p;
+    --p;
+    while (p > 0 && (t_[p] == ' ' || t_[p] == '\t' || t_[p] == '\n' || t_[p] == '\r' || t_[p] == ':'))
+      --p;
+    if (t_[p] != '"' || p == 0)
+      return find(path);
+    for (--p; p > 0 && !(t_[p] == '"' && t_[p - 1] != '\\'); --p) {
+    }
+    return p;
+  }
+
+private:
+  size_t ws(size_t p) const {
+    while (p < t_.size() && (t_[p] == ' ' || t_[p] == '\t' || t_[p] == '\n' || t_[p] == '\r'))
+      ++p;
+    return p;
+  }
+  size_t skipString(size_t p) const { // p at '"'; returns one past the closing quote
+    for (++p; p < t_.size(); ++p) {
+      if (t_[p] == '\\')
+        ++p;
+      else if (t_[p] == '"')
+        return p + 1;
+    }
+    return p;
+  }
+  size_t skipValue(size_t p) const {
+    if (p >= t_.size())
+      return p;
+    if (t_[p] == '"')
+      return skipString(p);
+    if (t_[p] == '{' || t_[p] == '[') {
+      int depth = 0;
+      while (p < t_.size()) {
+        char ch = t_[p];
+        if (ch == '"') {
+          p = skipString(p);
+          continue;
+        }
+        if (ch == '{' || ch == '[')
+          ++depth;
+        else if ((ch == '}' || ch == ']') && --depth == 0)
+          return p + 1;
+        ++p;
+      }
+      return p;
+    }
+    while (p < t_.size() && t_[p] != ',' && t_[p] != '}' && t_[p] != ']' && t_[p] != ' ' &&
+           t_[p] != '\n' && t_[p] != '\r' && t_[p] != '\t')
+      ++p;
+    return p;
+  }
+  const std::string &t_;
+};
+
+/// Parses a file's JSON, diagnosing syntax errors at their position.
+struct JsonFile {
+  uint32_t id = 0;
+  const std::string *text = nullptr;
+  json doc;
+  SourceManager *sm = nullptr;
+  DiagnosticEngine *diag = nullptr;
+
+  bool open(const std::string &path, SourceManager &sourceManager, DiagnosticEngine &d) {
+    sm = &sourceManager;
+    diag = &d;
+    std::string error;
+    id = sm->addFile(path, error);
+    if (id == 0) {
+      d.errorInFile(path, error);
+      return false;
+    }
+    text = &sm->text(id);
+    try {
+      doc = json::parse(*text);
+    } catch (const json::parse_error &e) {
+      size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+      std::string msg = e.what();
+      if (auto pos = msg.find("syntax error"); pos != std::string::npos)
+        msg = msg.substr(pos);
+      d.error(sm->locForOffset(id, std::min(offset, text->size())), "invalid JSON: " + msg);
+      return false;
+    }
+    return true;
+  }
+  SourceLoc at(const JsonPath &path) const {
+    size_t offset = JsonLocator(*text).find(path);
+    if (offset == std::string::npos)
+      offset = text->find_first_not_of(" \t\r\n");
+    if (offset == std::string::npos)
+      offset = 0;
+    return sm->locForOffset(id, offset);
+  }
+  SourceLoc atKey(const JsonPath &path) const {
+    size_t offset = JsonLocator(*text).findKey(path);
+    return offset == std::string::npos ? at(path) : sm->locForOffset(id, offset);
+  }
+  void error(const JsonPath &path, const std::string &message) const {
+    diag->error(at(path), message);
+  }
+};
+
+JsonPath join(JsonPath p, PathStep s) {
+  p.push_back(std::move(s));
+  return p;
+}
+
+bool readVector3(const JsonFile &f, const json &v, const JsonPath &path, float out[3]) {
+  if (!v.is_array() || v.size() != 3) {
+    f.error(path, "expected an array of 3 numbers");
+    return false;
+  }
+  for (size_t i = 0; i < 3; ++i) {
+    if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) {
+      f.error(join(path, i), "expected a finite number");
+      return false;
+    }
+    out[i] = v[i].get<float>();
+  }
+  return true;
+}
+
+bool parseRotateOrder(const std::string &s, RotateOrder &order) {
+  static const char *names[6] = {"xyz", "yzx", "zxy", "xzy", "yxz", "zyx"};
+  for (int i = 0; i < 6; ++i)
+    if (s == names[i]) {
+      order = static_cast<RotateOrder>(i);
+      return true;
+    }
+  return false;
+}
+
+bool readJoint(const JsonFile &f, const json &v, const JsonPath &path, RigJoint &joint) {
+  if (!v.is_object()) {
+    f.error(path, "expected a joint object with at least \"name\" and \"parent\"");
+    return false;
+  }
+  joint.loc = f.at(path);
+  static const std::set<std::string> known = {"name",        "parent",      "translate", "rotate",
+                                              "jointOrient", "rotateOrder", "scale"};
+  bool ok = true;
+  for (auto it = v.begin(); it != v.end(); ++it)
+    if (!known.count(it.key())) {
+      f.diag->error(f.atKey(join(path, it.key())), "unknown joint field '" + it.key() +
+                                        "' (known: name, parent, translate, rotate, "
+                                        "jointOrient, rotateOrder, scale)");
+      ok = false;
+    }
+  if (!v.contains("name") || !v["name"].is_string() || v["name"].get<std::string>().empty()) {
+    f.error(v.contains("name") ? join(path, "name") : path, "a joint needs a non-empty \"name\" string");
+    return false;
+  }
+  joint.name = v["name"].get<std::string>();
+  if (joint.name.find_first_of(". \t[]") != std::string::npos) {
+    f.error(join(path, "name"), "joint name '" + joint.name +
+                                    "' cannot contain '.', '[', ']' or spaces (plugs are "
+                                    "'<joint>.<channel>')");
+    ok = false;
+  }
+  if (!v.contains("parent")) {
+    f.error(path, "joint '" + joint.name + "' needs a \"parent\" (a joint name, or null for a root)");
+    ok = false;
+  } else if (v["parent"].is_string()) {
+    joint.parent = v["parent"].get<std::string>();
+  } else if (!v["parent"].is_null()) {
+    f.error(join(path, "parent"), "\"parent\" must be a joint name or null");
+    ok = false;
+  }
+  if (v.contains("translate"))
+    ok &= readVector3(f, v["translate"], join(path, "translate"), joint.bind.translate);
+  if (v.contains("rotate"))
+    ok &= readVector3(f, v["rotate"], join(path, "rotate"), joint.bind.rotate);
+  if (v.contains("jointOrient"))
+    ok &= readVector3(f, v["jointOrient"], join(path, "jointOrient"), joint.jointOrient);
+  if (v.contains("scale"))
+    ok &= readVector3(f, v["scale"], join(path, "scale"), joint.bind.scale);
+  if (v.contains("rotateOrder")) {
+    const json &o = v["rotateOrder"];
+    if (!o.is_string() || !parseRotateOrder(o.get<std::string>(), joint.rotateOrder)) {
+      f.error(join(path, "rotateOrder"),
+              "rotateOrder must be one of \"xyz\", \"yzx\", \"zxy\", \"xzy\", \"yxz\", \"zyx\"");
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+} // namespace
+
+bool readRigDescription(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
+                        RigDescription &out) {
+  out = RigDescription();
+  out.path = path;
+  JsonFile f;
+  if (!f.open(path, sm, diag))
+    return false;
+  const json &doc = f.doc;
+  if (!doc.is_object()) {
+    f.error({}, "expected a rig description object with \"joints\", \"animated\" and "
+                "\"expressions\"");
+    return false;
+  }
+  bool ok = true;
+  static const std::set<std::string> known = {"name", "units", "joints", "animated", "expressions"};
+  for (auto it = doc.begin(); it != doc.end(); ++it)
+    if (!known.count(it.key())) {
+      diag.error(f.atKey({it.key()}), "unknown field '" + it.key() +
+                              "' (known: name, units, joints, animated, expressions)");
+      ok = false;
+    }
+
+  if (doc.contains("units")) {
+    const json &u = doc["units"];
+    if (!u.is_object()) {
+      f.error({"units"}, "\"units\" must be an object like {\"mayaUnitsPerEngineUnit\": 100, "
+                         "\"angle\": \"degrees\"}");
+      ok = false;
+    } else {
+      for (auto it = u.begin(); it != u.end(); ++it) {
+        if (it.key() == "mayaUnitsPerEngineUnit") {
+          if (!it->is_number() || !(it->get<double>() > 0) || !std::isfinite(it->get<double>())) {
+            f.error({"units", it.key()}, "mayaUnitsPerEngineUnit must be a positive number");
+            ok = false;
+          } else {
+            out.mayaUnitsPerEngineUnit = it->get<float>();
+          }
+        } else if (it.key() == "angle") {
+          if (!it->is_string() || it->get<std::string>() != "degrees") {
+            f.error({"units", it.key()}, "angle must be \"degrees\": the expressions see Maya's "
+                                         "rotate channels in degrees");
+            ok = false;
+          }
+        } else {
+          diag.error(f.atKey({"units", it.key()}),
+                     "unknown units field '" + it.key() + "' (known: mayaUnitsPerEngineUnit, angle)");
+          ok = false;
+        }
+      }
+    }
+  }
+
+  std::map<std::string, uint32_t> index;
+  if (!doc.contains("joints") || !doc["joints"].is_array() || doc["joints"].empty()) {
+    f.error(doc.contains("joints") ? JsonPath{"joints"} : JsonPath{},
+            "\"joints\" must be a non-empty array of joints, parents before children");
+    return false;
+  }
+  const json &joints = doc["joints"];
+  for (size_t i = 0; i < joints.size(); ++i) {
+    JsonPath p{"joints", i};
+    RigJoint joint;
+    if (!readJoint(f, joints[i], p, joint)) {
+      ok = false;
+      continue;
+    }
+    if (index.count(joint.name)) {
+      f.error(join(p, "name"), "a joint named '" + joint.name + "' is already defined");
+      ok = false;
+      continue;
+    }
+    if (!joint.parent.empty()) {
+      auto it = index.find(joint.parent);
+      if (it == index.end()) {
+        f.error(join(p, "parent"), "parent '" + joint.parent + "' of joint '" + joint.name +
+                                       "' is not a joint listed before it (parents come first)");
+        ok = false;
+        continue;
+      }
+      joint.parentIndex = it->second;
+    }
+    index[joint.name] = static_cast<uint32_t>(out.joints.size());
+    out.joints.push_back(std::move(joint));
+  }
+
+  if (!doc.contains("animated") || !doc["animated"].is_array()) {
+    f.error(doc.contains("animated") ? JsonPath{"animated"} : JsonPath{},
+            "\"animated\" must be an array of joint names, in the order of the pose's matrices");
+    ok = false;
+  } else {
+    std::set<std::string> seen;
+    const json &animated = doc["animated"];
+    for (size_t i = 0; i < animated.size(); ++i) {
+      JsonPath p{"animated", i};
+      if (!animated[i].is_string()) {
+        f.error(p, "expected a joint name");
+        ok = false;
+        continue;
+      }
+      std::string name = animated[i].get<std::string>();
+      if (ok && !index.count(name)) {
+        f.error(p, "animated joint '" + name + "' is not in \"joints\"");
+        ok = false;
+      } else if (!seen.insert(name).second) {
+        f.error(p, "animated joint '" + name + "' is listed twice");
+        ok = false;
+      }
+      out.animated.push_back(name);
+      out.animatedLocs.push_back(f.at(p));
+    }
+  }
+
+  const json *expressions = doc.contains("expressions") ? &doc["expressions"] : nullptr;
+  out.expressionsLoc = f.at(expressions ? JsonPath{"expressions"} : JsonPath{});
+  std::filesystem::path base = std::filesystem::path(path).parent_path();
+  auto resolve = [&](const std::string &file) {
+    std::filesystem::path p(file);
+    return (p.is_absolute() || base.empty() ? p : base / p).string();
+  };
+  if (expressions && expressions->is_string()) {
+    out.expressionFiles.push_back(resolve(expressions->get<std::string>()));
+  } else if (expressions && expressions->is_array() && !expressions->empty()) {
+    for (size_t i = 0; i < expressions->size(); ++i) {
+      if (!(*expressions)[i].is_string()) {
+        f.error({"expressions", i}, "expected a file name");
+        ok = false;
+        continue;
+      }
+      out.expressionFiles.push_back(resolve((*expressions)[i].get<std::string>()));
+    }
+  } else {
+    f.error(expressions ? JsonPath{"expressions"} : JsonPath{},
+            "\"expressions\" must be a file name or a non-empty array of file names (expression "
+            "files in any format rigc reads, or one compiled .rigb), relative to this file");
+    ok = false;
+  }
+  return ok;
+}
+
+bool readPoseFile(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
+                  std::map<std::string, Mat4> &pose, std::map<std::string, SourceLoc> &locs) {
+  JsonFile f;
+  if (!f.open(path, sm, diag))
+    return false;
+  if (!f.doc.is_object()) {
+    f.error({}, "expected a JSON object mapping joint names to 16-number model matrices");
+    return false;
+  }
+  bool ok = true;
+  for (auto it = f.doc.begin(); it != f.doc.end(); ++it) {
+    JsonPath p{it.key()};
+    locs[it.key()] = f.atKey(p);
+    const json &v = it.value();
+    if (!v.is_array() || v.size() != 16) {
+      f.error(p, "the matrix of '" + it.key() +
+                     "' must be an array of 16 numbers (row-major, translation in 12..14)");
+      ok = false;
+      continue;
+    }
+    Mat4 m{};
+    bool numbers = true;
+    for (size_t i = 0; i < 16 && numbers; ++i) {
+      if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) {
+        f.error(join(p, i), "expected a finite number");
+        ok = numbers = false;
+      } else {
+        m[i] = v[i].get<float>();
+      }
+    }
+    if (!numbers)
+      continue;
+    if (m[3] != 0 || m[7] != 0 || m[11] != 0 || m[15] != 1) {
+      f.error(p, "the matrix of '" + it.key() +
+                     "' is not affine: elements 3, 7, 11 must be 0 and element 15 must be 1");
+      ok = false;
+      continue;
+    }
+    pose[it.key()] = m;
+  }
+  return ok;
+}
+
+} // namespace rigc::frontend

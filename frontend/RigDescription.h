@@ -1,0 +1,58 @@
+//===- RigDescription.h - the rig JSON a character is compiled from ---------===//
+//
+// A rig description (schema in docs/rig-format.md) names the render skeleton
+// (joints parent-first with Maya's bind channels), the animation skeleton's
+// joints in the order of the pose's matrices (the talk's remap table), the
+// units, and the expression files (or one compiled .rigb). The reader checks
+// everything it can without the expressions: types, unknown fields (a typo
+// is an error, not a silently ignored setting), rotate orders, parents
+// before children, unique names, animated names that exist. Every error
+// points at the offending JSON value (line:col), found by walking the text
+// to the value's JSON path, since nlohmann::json keeps no positions.
+//
+// The pose files of `rigc pose` (joint name -> 16 numbers) are read here too,
+// with the same located errors.
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include "rigc/Transform.h"
+#include "support/Diagnostics.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rigc::frontend {
+
+struct RigJoint {
+  std::string name;
+  std::string parent;          ///< empty for a root
+  uint32_t parentIndex = ~0u;  ///< index into RigDescription::joints, ~0u for a root
+  JointChannels bind;          ///< translate in Maya units, rotate in degrees
+  float jointOrient[3] = {0, 0, 0};
+  RotateOrder rotateOrder = RotateOrder::XYZ;
+  SourceLoc loc;               ///< the joint's object in the JSON
+};
+
+struct RigDescription {
+  std::string path;
+  std::vector<RigJoint> joints;
+  std::vector<std::string> animated;
+  std::vector<SourceLoc> animatedLocs;
+  float mayaUnitsPerEngineUnit = 1.0f;
+  std::vector<std::string> expressionFiles; ///< resolved against the JSON file's directory
+  SourceLoc expressionsLoc;
+};
+
+/// Reads and checks a rig description. Returns false after diagnosing.
+bool readRigDescription(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
+                        RigDescription &out);
+
+/// Reads a pose file: a JSON object of joint name -> 16 numbers (row-major,
+/// row vectors, affine). Names are not checked against a skeleton here;
+/// `locs` gets each entry's position for the caller's checks.
+bool readPoseFile(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
+                  std::map<std::string, Mat4> &pose, std::map<std::string, SourceLoc> &locs);
+
+} // namespace rigc::frontend

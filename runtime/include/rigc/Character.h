@@ -1,0 +1,138 @@
+//===- Character.h - a compiled character: skeleton + rig, and its pose job ===//
+//
+// The one asset an engine loads per character (a `.rigc` file, layout in
+// docs/rig-format.md): the render skeleton (joints in parent-first order with
+// their parent index and bind channels translate / rotate / jointOrient /
+// rotateOrder / scale), the animation-to-render remap table, the units, the
+// map from each joint channel to its plug in the rig program's plug table,
+// and the unchanged .rigb bytes of the rig program itself. Character::load
+// verifies every count, offset and index (and the embedded .rigb with
+// Program::load) and never trusts the file.
+//
+// A pose job (Character::evaluate) is the talk's runtime step, after
+// animation blending and before skinning:
+//   1. into Maya space, lazily: only for animated joints whose channels the
+//      rig reads (or that it drives), local = model * inverse(parentModel),
+//      translation times mayaUnitsPerEngineUnit, then decomposeLocal
+//      (rigc/Transform.h) into translate / rotate (degrees, joint orient
+//      removed, the joint's rotate order) / scale. Other joints' channels are
+//      their bind values;
+//   2. the rig program runs on the flat channel array (Program::evaluate*);
+//   3. out of Maya space: a driven joint takes the channels the rig wrote
+//      and keeps its other channels (bind values, or its animated local's
+//      channels); an animated joint that is not driven keeps its animated
+//      local matrix exactly; every other joint its bind local. Model matrices
+//      are composed parent-first (model = local * parentModel), translation
+//      back in engine units; optionally skinning matrices
+//      (model * inverse(bindModel)) go straight into the caller's buffer.
+// The parent model used in step 1 is the *animation* model of the parent:
+// the pose matrix for an animated parent, else the parent's bind local times
+// its own parent's animation model.
+//
+// A job reads only the Character (immutable after load) and the pose, writes
+// only its outputs and the caller's scratch, allocates nothing and takes no
+// lock, so any number of jobs run concurrently. evaluateBatch runs many on a
+// ThreadPool (rigc/ThreadPool.h) with results identical to one by one.
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include "rigc/Program.h"
+#include "rigc/Transform.h"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rigc {
+
+class ThreadPool;
+
+namespace character_format {
+inline constexpr uint8_t kMagic[4] = {'R', 'I', 'G', 'C'};
+inline constexpr uint16_t kVersion = 1;
+inline constexpr size_t kHeaderSize = 40;
+inline constexpr size_t kJointRecordSize = 104;
+inline constexpr uint32_t kMaxJoints = 1u << 16;
+inline constexpr uint32_t kNoIndex = ~0u;
+/// The nine channels of a joint, in plug-map order.
+inline constexpr const char *kChannelNames[9] = {"translateX", "translateY", "translateZ",
+                                                 "rotateX",    "rotateY",    "rotateZ",
+                                                 "scaleX",     "scaleY",     "scaleZ"};
+} // namespace character_format
+
+/// A joint of a loaded character.
+struct CharacterJoint {
+  uint32_t parent = character_format::kNoIndex; ///< an earlier joint, or kNoIndex for a root
+  uint32_t animatedIndex = character_format::kNoIndex; ///< its matrix in the pose, or kNoIndex
+  RotateOrder rotateOrder = RotateOrder::XYZ;
+  JointChannels bind;           ///< Maya units and degrees
+  float jointOrient[3] = {0, 0, 0};
+  /// Plug of each channel (translateX..scaleZ) in the program, or Program::kNoPlug.
+  uint32_t channelPlug[9] = {~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u};
+};
+
+struct CharacterLoadStatus {
+  bool ok = false;
+  std::string message; ///< what is wrong and where (byte offset, joint)
+};
+
+class Character {
+public:
+  /// Verifies `bytes` (a .rigc) and replaces `out` with it; on failure `out` is empty.
+  static CharacterLoadStatus load(std::span<const uint8_t> bytes, Character &out);
+
+  const Program &program() const { return program_; }
+  uint32_t jointCount() const { return static_cast<uint32_t>(joints_.size()); }
+  const CharacterJoint &joint(uint32_t j) const { return joints_[j]; }
+  std::string_view jointName(uint32_t j) const;
+  /// The joint called `name`, or kNoIndex.
+  uint32_t findJoint(std::string_view name) const;
+  /// Pose matrix k belongs to render joint animatedJoint(k).
+  uint32_t animatedCount() const { return static_cast<uint32_t>(animated_.size()); }
+  uint32_t animatedJoint(uint32_t k) const { return animated_[k]; }
+  float mayaUnitsPerEngineUnit() const { return mayaUnitsPerEngineUnit_; }
+  /// Bind-pose model matrix (engine units).
+  const Mat4 &bindModel(uint32_t j) const { return bindModel_[j]; }
+
+  /// Floats of scratch a job needs. Its first program().plugCount() floats
+  /// are the channel array: after a job they hold what the rig read and wrote.
+  size_t scratchFloats() const;
+
+  /// One pose job. animPose: animatedCount() model matrices (engine units);
+  /// renderModel: jointCount() matrices written; skinning: empty, or
+  /// jointCount() matrices written; scratch: at least scratchFloats().
+  /// Returns false (writing nothing) only when a span is too small.
+  bool evaluate(std::span<const Mat4> animPose, std::span<Mat4> renderModel,
+                std::span<Mat4> skinning, std::span<float> scratch) const;
+
+private:
+  Program program_;
+  std::vector<CharacterJoint> joints_;
+  std::vector<uint32_t> animated_;
+  std::string names_;
+  std::vector<uint32_t> nameBegin_, nameLength_;
+  std::vector<Mat4> bindLocal_, bindModel_, inverseBindModel_; ///< engine units
+  std::vector<uint8_t> needsChannels_; ///< animated joints whose channels the rig reads or drives
+  std::vector<uint8_t> driven_;        ///< joints with a channel some expression writes
+  float mayaUnitsPerEngineUnit_ = 1.0f;
+};
+
+/// One character's job for evaluateBatch: every span as for Character::evaluate.
+struct PoseJob {
+  const Character *character = nullptr;
+  std::span<const Mat4> animPose;
+  std::span<Mat4> renderModel;
+  std::span<Mat4> skinning;
+  std::span<float> scratch;
+  bool ok = false; ///< set by evaluateBatch
+};
+
+/// Runs every job on `pool` (the calling thread helps). Jobs must not share
+/// output or scratch memory. Each job's result is bit-identical to calling
+/// its character's evaluate alone.
+void evaluateBatch(ThreadPool &pool, std::span<PoseJob> jobs);
+
+} // namespace rigc

@@ -1,0 +1,54 @@
+//===- ThreadPool.h - a fixed set of worker threads for batches of pose jobs ===//
+//
+// parallelFor(n, fn) calls fn(i) once for every i < n, spread over the
+// workers and the calling thread, and returns when all calls are done. Work
+// is handed out through one atomic counter, so a call never waits on a lock;
+// the mutex and condition variable only wake the workers at the start of a
+// batch and signal its end. One batch runs at a time per pool.
+//
+//===----------------------------------------------------------------------===//
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace rigc {
+
+class ThreadPool {
+public:
+  /// `workers` threads besides the caller (0: everything runs on the caller).
+  explicit ThreadPool(unsigned workers);
+  ~ThreadPool();
+  ThreadPool(const ThreadPool &) = delete;
+  ThreadPool &operator=(const ThreadPool &) = delete;
+
+  unsigned workerCount() const { return static_cast<unsigned>(threads_.size()); }
+
+  /// fn(i) for every i < n. `fn` is called concurrently and must be thread-safe.
+  template <typename Fn> void parallelFor(size_t n, Fn &&fn) {
+    run(n, [](void *ctx, size_t i) { (*static_cast<Fn *>(ctx))(i); }, &fn);
+  }
+
+private:
+  using Task = void (*)(void *, size_t);
+  void run(size_t n, Task task, void *ctx);
+  void workerLoop();
+  void drain();
+
+  std::vector<std::thread> threads_;
+  std::mutex mutex_;
+  std::condition_variable wake_, finished_;
+  uint64_t generation_ = 0; ///< guarded by mutex_
+  unsigned busy_ = 0;       ///< workers inside the current batch, guarded by mutex_
+  bool stop_ = false;
+  Task task_ = nullptr;
+  void *ctx_ = nullptr;
+  size_t count_ = 0;
+  std::atomic<size_t> next_{0};
+};
+
+} // namespace rigc

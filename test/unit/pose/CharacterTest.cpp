@@ -1,0 +1,296 @@
+// The compiled character and its pose job: a helper chain whose driven joint
+// has a driven parent (expected matrices worked out by hand below), the
+// Maya-space channels the rig sees, skinning matrices, batch == one by one,
+// and a loader that refuses every damaged file it is given.
+#include "backend/CharacterFile.h"
+#include "backend/RigFile.h"
+#include "frontend/Frontend.h"
+#include "ir/Verifier.h"
+#include "rigc/Character.h"
+#include "rigc/ThreadPool.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+using namespace rigc;
+
+namespace {
+
+frontend::RigJoint makeJoint(std::string name, int parent, float tx, float ty, float tz) {
+  frontend::RigJoint j;
+  j.name = std::move(name);
+  j.parentIndex = parent < 0 ? ~0u : uint32_t(parent);
+  j.bind.translate[0] = tx;
+  j.bind.translate[1] = ty;
+  j.bind.translate[2] = tz;
+  return j;
+}
+
+/// Compiles Expression Editor text and a skeleton into .rigc bytes.
+std::vector<uint8_t> buildCharacter(const frontend::RigDescription &rig, const std::string &exprText,
+                                    std::string *errors = nullptr) {
+  SourceManager sm;
+  std::ostringstream err;
+  DiagnosticEngine diag(sm, err);
+  std::vector<ast::Expression> expressions;
+  uint32_t id = sm.addBuffer("test.expr", exprText);
+  ir::Module module;
+  std::vector<uint8_t> rigb, character;
+  bool ok = frontend::readExprBuffer(id, "test", sm, diag, expressions);
+  for (const ast::Expression &e : expressions) {
+    ir::Function f;
+    ok = ok && frontend::lowerToIR(e, diag, f);
+    module.functions.push_back(std::move(f));
+  }
+  ok = ok && ir::verify(module, diag) && backend::writeRigFile(module, rigb, diag) &&
+       backend::writeCharacterFile(rig, rigb, character, diag);
+  if (errors)
+    *errors = err.str();
+  else
+    EXPECT_TRUE(ok) << err.str();
+  return character;
+}
+
+Mat4 translation(float x, float y, float z) { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, y, z, 1}; }
+
+void expectMatrixNear(const Mat4 &actual, const Mat4 &expected, float tolerance, const char *what) {
+  for (int i = 0; i < 16; ++i)
+    EXPECT_NEAR(actual[i], expected[i], tolerance) << what << " element " << i;
+}
+
+/// Root (animated) -> Arm (animated) -> Helper1 (driven) -> Helper2 (driven).
+frontend::RigDescription chainRig() {
+  frontend::RigDescription rig;
+  rig.mayaUnitsPerEngineUnit = 100; // Maya cm, engine m
+  rig.joints = {makeJoint("Root", -1, 0, 0, 0), makeJoint("Arm", 0, 10, 0, 0),
+                makeJoint("Helper1", 1, 4, 0, 0), makeJoint("Helper2", 2, 5, 0, 0)};
+  rig.animated = {"Root", "Arm"};
+  return rig;
+}
+const char *kChainExpressions = "Helper1.rotateZ = Arm.rotateZ * 0.5;\n"
+                                "Helper2.translateX = 2 + Arm.rotateZ / 90;\n";
+
+} // namespace
+
+TEST(Character, HelperChainWithDrivenParent) {
+  std::vector<uint8_t> bytes = buildCharacter(chainRig(), kChainExpressions);
+  Character c;
+  CharacterLoadStatus s = Character::load(bytes, c);
+  ASSERT_TRUE(s.ok) << s.message;
+  ASSERT_EQ(c.jointCount(), 4u);
+
+  // Arm rotated 90 degrees about Z (row vectors: rows (0 1 0), (-1 0 0)) at 0.1 m.
+  std::vector<Mat4> anim = {translation(0, 0, 0), {0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0.1f, 0, 0, 1}};
+  std::vector<Mat4> model(4), skin(4);
+  std::vector<float> scratch(c.scratchFloats());
+  ASSERT_TRUE(c.evaluate(anim, model, skin, scratch));
+
+  // The rig saw Arm.rotateZ = 90 and wrote Helper1.rotateZ = 45, Helper2.translateX = 3.
+  const Program &p = c.program();
+  EXPECT_NEAR(scratch[p.findPlug("Arm.rotateZ")], 90.0f, 1e-4f);
+  EXPECT_NEAR(scratch[p.findPlug("Helper1.rotateZ")], 45.0f, 1e-4f);
+  EXPECT_NEAR(scratch[p.findPlug("Helper2.translateX")], 3.0f, 1e-6f);
+
+  const float r = 0.70710678f; // cos 45 = sin 45
+  expectMatrixNear(model[1], anim[1], 1e-6f, "Arm keeps its animated matrix");
+  // Helper1 = T(0.04 m) Rz(45) local, times Arm: rotation Rz(135), origin
+  // (0.04, 0, 0) * Rz(90) + (0.1, 0, 0) = (0.1, 0.04, 0).
+  expectMatrixNear(model[2], {-r, r, 0, 0, -r, -r, 0, 0, 0, 0, 1, 0, 0.1f, 0.04f, 0, 1}, 1e-5f,
+                   "Helper1");
+  // Helper2 = T(0.03 m) local (its driven translateX, in engine units), times
+  // Helper1: origin (0.03, 0, 0) * Rz(135) + (0.1, 0.04, 0).
+  expectMatrixNear(model[3],
+                   {-r, r, 0, 0, -r, -r, 0, 0, 0, 0, 1, 0, 0.1f - 0.03f * r, 0.04f + 0.03f * r, 0, 1},
+                   1e-5f, "Helper2 follows its driven parent");
+  // Skinning = model * inverse(bind model); bind Helper2 sits at (0.19, 0, 0).
+  Mat4 skinTimesBind = multiply(skin[3], translation(0.19f, 0, 0));
+  expectMatrixNear(skinTimesBind, model[3], 1e-5f, "skinning * bind model == model");
+}
+
+TEST(Character, BindPoseGivesIdentitySkinningAndBindValues) {
+  std::vector<uint8_t> bytes = buildCharacter(chainRig(), kChainExpressions);
+  Character c;
+  ASSERT_TRUE(Character::load(bytes, c).ok);
+  std::vector<Mat4> anim = {c.bindModel(0), c.bindModel(1)};
+  std::vector<Mat4> model(4), skin(4);
+  std::vector<float> scratch(c.scratchFloats());
+  ASSERT_TRUE(c.evaluate(anim, model, skin, scratch));
+  EXPECT_NEAR(scratch[c.program().findPlug("Arm.rotateZ")], 0.0f, 1e-6f);
+  // Helper2.translateX = 2 in bind pose, not its bind value 5: 0.1 + 0.04 + 0.02.
+  expectMatrixNear(model[3], translation(0.16f, 0, 0), 1e-6f, "Helper2 in bind pose");
+  for (uint32_t j = 0; j < 3; ++j)
+    expectMatrixNear(skin[j], translation(0, 0, 0), 1e-6f, "identity skinning");
+  // Too small buffers are refused without writing.
+  std::vector<float> small(c.scratchFloats() - 1);
+  EXPECT_FALSE(c.evaluate(anim, model, skin, small));
+  EXPECT_FALSE(c.evaluate(std::span<const Mat4>(anim).first(1), model, skin, scratch));
+}
+
+TEST(Character, JointOrientAndUnitsInChannels) {
+  // A joint with jointOrient Z = 90 whose animation adds rotateX = 30: the
+  // rig must see rotateX 30 (orient removed) and translate in Maya units.
+  frontend::RigDescription rig;
+  rig.mayaUnitsPerEngineUnit = 100;
+  rig.joints = {makeJoint("Root", -1, 0, 0, 0), makeJoint("Knee", 0, 0, -40, 0)};
+  rig.joints[1].jointOrient[2] = 90;
+  rig.animated = {"Root", "Knee"};
+  std::vector<uint8_t> bytes = buildCharacter(rig, "Out.translateX = Knee.rotateX + Knee.translateY;\n"
+                                                   "Out2.translateX = Knee.rotateZ;\n");
+  Character c;
+  ASSERT_TRUE(Character::load(bytes, c).ok);
+  // local = Rx(30) * Rz(90) at (0, -0.4, 0): Rx(30) rows (1 0 0), (0 c s), (0 -s c);
+  // times Rz(90) rows (0 1 0), (-1 0 0), (0 0 1).
+  const float cs = 0.8660254f, sn = 0.5f;
+  Mat4 knee = {0, 1, 0, 0, -cs, 0, sn, 0, sn, 0, cs, 0, 0, -0.4f, 0, 1};
+  std::vector<Mat4> anim = {translation(0, 0, 0), knee}, model(2);
+  std::vector<float> scratch(c.scratchFloats());
+  ASSERT_TRUE(c.evaluate(anim, model, {}, scratch));
+  const Program &p = c.program();
+  EXPECT_NEAR(scratch[p.findPlug("Knee.rotateX")], 30.0f, 1e-4f);
+  EXPECT_NEAR(scratch[p.findPlug("Knee.rotateZ")], 0.0f, 1e-4f);
+  EXPECT_NEAR(scratch[p.findPlug("Knee.translateY")], -40.0f, 1e-4f);
+  EXPECT_NEAR(scratch[p.findPlug("Out.translateX")], -10.0f, 1e-3f);
+}
+
+TEST(Character, RigReadingAPlugNoJointHasIsRefused) {
+  std::string errors;
+  std::vector<uint8_t> bytes =
+      buildCharacter(chainRig(), "Helper1.rotateZ = Elbow.rotateZ;\n", &errors);
+  EXPECT_TRUE(bytes.empty());
+  EXPECT_NE(errors.find("'Elbow' is not a joint"), std::string::npos) << errors;
+  bytes = buildCharacter(chainRig(), "Helper1.rotateZ = Arm.visibility;\n", &errors);
+  EXPECT_TRUE(bytes.empty());
+  EXPECT_NE(errors.find("not a transform channel"), std::string::npos) << errors;
+}
+
+TEST(Character, BatchOnThreadPoolEqualsOneByOne) {
+  // Two characters with different rigs, interleaved in one batch.
+  Character characters[2];
+  ASSERT_TRUE(Character::load(buildCharacter(chainRig(), kChainExpressions), characters[0]).ok);
+  ASSERT_TRUE(Character::load(buildCharacter(chainRig(), "Helper1.rotateZ = Arm.rotateZ * -0.25;\n"
+                                                          "Helper2.translateX = 1 + Arm.rotateZ;\n"),
+                              characters[1])
+                  .ok);
+  const Character &c = characters[0];
+  ASSERT_EQ(c.scratchFloats(), characters[1].scratchFloats());
+  constexpr size_t kJobs = 200;
+  std::vector<std::vector<Mat4>> anim(kJobs), model(kJobs), skin(kJobs), expectModel(kJobs),
+      expectSkin(kJobs);
+  std::vector<std::vector<float>> scratch(kJobs);
+  for (size_t i = 0; i < kJobs; ++i) {
+    double a = 0.05 * double(i) - 3.0;
+    float cs = float(std::cos(a)), sn = float(std::sin(a));
+    anim[i] = {translation(0.001f * float(i), 1, 0),
+               {cs, sn, 0, 0, -sn, cs, 0, 0, 0, 0, 1, 0, 0.1f + 0.001f * float(i), 1, 0, 1}};
+    model[i].resize(4);
+    skin[i].resize(4);
+    expectModel[i].resize(4);
+    expectSkin[i].resize(4);
+    scratch[i].resize(c.scratchFloats());
+    std::vector<float> own(c.scratchFloats());
+    ASSERT_TRUE(characters[i % 2].evaluate(anim[i], expectModel[i], expectSkin[i], own));
+  }
+  ThreadPool pool(3);
+  for (int round = 0; round < 3; ++round) {
+    std::vector<PoseJob> jobs(kJobs);
+    for (size_t i = 0; i < kJobs; ++i) {
+      for (auto &m : model[i])
+        m.fill(-1);
+      jobs[i] = {&characters[i % 2], anim[i], model[i], skin[i], scratch[i]};
+    }
+    evaluateBatch(pool, jobs);
+    for (size_t i = 0; i < kJobs; ++i) {
+      ASSERT_TRUE(jobs[i].ok);
+      EXPECT_EQ(0, std::memcmp(model[i].data(), expectModel[i].data(), 4 * sizeof(Mat4))) << i;
+      EXPECT_EQ(0, std::memcmp(skin[i].data(), expectSkin[i].data(), 4 * sizeof(Mat4))) << i;
+    }
+  }
+  // A pool with no workers runs everything on the caller, with the same result.
+  ThreadPool none(0);
+  std::vector<PoseJob> jobs(kJobs);
+  for (size_t i = 0; i < kJobs; ++i)
+    jobs[i] = {&characters[i % 2], anim[i], model[i], skin[i], scratch[i]};
+  evaluateBatch(none, jobs);
+  for (size_t i = 0; i < kJobs; ++i)
+    EXPECT_EQ(0, std::memcmp(model[i].data(), expectModel[i].data(), 4 * sizeof(Mat4))) << i;
+}
+
+namespace {
+uint32_t u32At(const std::vector<uint8_t> &b, size_t at) {
+  uint32_t v;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;
+}
+void setU32(std::vector<uint8_t> &b, size_t at, uint32_t v) { std::memcpy(b.data() + at, &v, 4); }
+} // namespace
+
+TEST(Character, CorruptFilesAreRefused) {
+  const std::vector<uint8_t> good = buildCharacter(chainRig(), kChainExpressions);
+  Character c;
+  ASSERT_TRUE(Character::load(good, c).ok);
+
+  // Every truncation.
+  for (size_t n = 0; n < good.size(); ++n) {
+    std::vector<uint8_t> cut(good.begin(), good.begin() + long(n));
+    EXPECT_FALSE(Character::load(cut, c).ok) << "truncated to " << n;
+    EXPECT_EQ(c.jointCount(), 0u);
+  }
+  auto refused = [&](std::vector<uint8_t> bad, const char *expect) {
+    CharacterLoadStatus s = Character::load(bad, c);
+    EXPECT_FALSE(s.ok) << expect;
+    EXPECT_NE(s.message.find(expect), std::string::npos) << s.message;
+  };
+  constexpr size_t joint0 = character_format::kHeaderSize, rec = character_format::kJointRecordSize;
+  std::vector<uint8_t> b = good;
+  b[0] = 'X';
+  refused(b, "magic");
+  b = good;
+  b[4] = 9;
+  refused(b, "version");
+  b = good;
+  setU32(b, 12, 0xFFFFFFFFu); // joint count
+  refused(b, "exceed");
+  b = good;
+  setU32(b, joint0 + 2 * rec + 8, 3); // Helper1's parent: a later joint
+  refused(b, "is not an earlier joint");
+  b = good;
+  setU32(b, joint0 + 8, 0); // Root its own parent
+  refused(b, "is not an earlier joint");
+  b = good;
+  b[joint0 + rec + 16] = 6; // rotate order
+  refused(b, "rotate order");
+  b = good;
+  setU32(b, joint0 + 3 * rec + 68, 1000); // Helper2.translateX plug out of range
+  refused(b, "not below the program's");
+  b = good;
+  // Helper2's translateX slot pointing at Helper1.rotateZ's plug.
+  setU32(b, joint0 + 3 * rec + 68, u32At(good, joint0 + 2 * rec + 68 + 5 * 4));
+  refused(b, "not 'Helper2.translateX'");
+  b = good;
+  setU32(b, joint0 + rec + 12, 0); // Arm claims Root's pose matrix
+  refused(b, "remap");
+  b = good;
+  setU32(b, joint0 + rec + 4, 100000); // name length
+  refused(b, "name");
+  b = good;
+  b[u32At(good, 32)] = 'X'; // the embedded .rigb's magic
+  refused(b, "embedded rig program");
+  b = good;
+  // Unmap Arm.rotateZ, which the rig reads.
+  setU32(b, joint0 + rec + 68 + 5 * 4, ~0u);
+  refused(b, "no joint's channel");
+  b = good;
+  float nan = std::nanf("");
+  std::memcpy(b.data() + joint0 + rec + 20, &nan, 4);
+  refused(b, "not finite");
+
+  // Every single-byte change either loads or is refused: never a crash.
+  for (size_t i = 0; i < good.size(); ++i) {
+    b = good;
+    b[i] ^= 0x5A;
+    (void)Character::load(b, c);
+  }
+}

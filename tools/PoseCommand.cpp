@@ -1,0 +1,214 @@
+//===- PoseCommand.cpp - rigc pose ------------------------------------------===//
+//
+//   rigc pose RIG.json --pose POSE.json [-o OUT.json] [--channels] [--skinning]
+//   rigc pose RIG.json --write-character CHAR.rigc
+//   rigc pose CHAR.rigc --pose POSE.json
+//
+// Runs one pose job the way an engine does: the rig description (or a
+// compiled .rigc character) is compiled in process into the one asset the
+// engine loads, loaded back through the runtime's verifier, and evaluated on
+// the animation pose (animated joint name -> model matrix, engine units).
+// The output maps every render joint, in skeleton order, to its model-space
+// matrix; --skinning adds the skinning matrices (model * inverse bind
+// model); --channels adds the Maya-space channels the expressions read and
+// the ones they wrote, for comparison with Maya's channel box (and with
+// `rigc eval` on the same values). Without --pose the animation pose is the
+// bind pose. With --write-character the .rigc is written, and the pose is
+// printed only when --pose is given too.
+//
+//===----------------------------------------------------------------------===//
+#include "tools/Commands.h"
+
+#include "backend/CharacterFile.h"
+#include "backend/RigFile.h"
+#include "frontend/RigDescription.h"
+#include "ir/Printer.h"
+#include "rigc/Character.h"
+#include "tools/EngineRunner.h"
+#include "tools/PassOptions.h"
+#include "tools/ToolSupport.h"
+
+#include <CLI/CLI.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace rigc::tools {
+
+namespace {
+
+struct PoseOptions {
+  std::string input;
+  std::string pose;
+  std::string output = "-";
+  std::string writeCharacter;
+  bool channels = false;
+  bool skinning = false;
+  PassFlags passes;
+};
+
+bool looksLikeCharacterFile(const std::vector<uint8_t> &bytes) {
+  return bytes.size() >= 4 && std::memcmp(bytes.data(), character_format::kMagic, 4) == 0;
+}
+
+std::string number(float v) { return std::isfinite(v) ? ir::formatFloat(v) : "null"; }
+
+std::string matrixText(const Mat4 &m) {
+  std::string s = "[";
+  for (int i = 0; i < 16; ++i)
+    s += (i ? ", " : "") + number(m[i]);
+  return s + "]";
+}
+
+/// Compiles a rig description into a .rigc in memory.
+bool compileCharacter(const PoseOptions &o, SourceManager &sm, DiagnosticEngine &diag,
+                      std::vector<uint8_t> &character) {
+  frontend::RigDescription rig;
+  if (!frontend::readRigDescription(o.input, sm, diag, rig))
+    return false;
+  std::vector<uint8_t> rigb;
+  if (rig.expressionFiles.size() == 1) {
+    if (!readBinaryFile(rig.expressionFiles[0], rigb, diag))
+      return false;
+    if (!looksLikeRigFile(rigb))
+      rigb.clear();
+  }
+  if (rigb.empty()) {
+    ir::Module module;
+    if (!loadExpressionFiles(rig.expressionFiles, sm, diag, module) ||
+        !runPasses(module, o.passes, diag, std::cerr) ||
+        !backend::writeRigFile(module, rigb, diag))
+      return false;
+  }
+  return backend::writeCharacterFile(rig, rigb, character, diag);
+}
+
+int runPose(const PoseOptions &o) {
+  SourceManager sm;
+  DiagnosticEngine diag(sm, std::cerr);
+  std::vector<uint8_t> bytes;
+  if (!readBinaryFile(o.input, bytes, diag))
+    return 1;
+  if (!looksLikeCharacterFile(bytes) && !compileCharacter(o, sm, diag, bytes))
+    return 1;
+  Character character;
+  if (CharacterLoadStatus s = Character::load(bytes, character); !s.ok) {
+    diag.errorInFile(o.input, "not a valid character: " + s.message);
+    return 1;
+  }
+
+  if (!o.writeCharacter.empty()) {
+    if (!writeOutput(o.writeCharacter, std::string(bytes.begin(), bytes.end()), diag))
+      return 1;
+    if (o.pose.empty())
+      return 0;
+  }
+
+  // The animation pose, in the character's remap order.
+  std::vector<Mat4> animPose(character.animatedCount());
+  for (uint32_t k = 0; k < character.animatedCount(); ++k)
+    animPose[k] = character.bindModel(character.animatedJoint(k));
+  if (!o.pose.empty()) {
+    std::map<std::string, Mat4> pose;
+    std::map<std::string, SourceLoc> locs;
+    if (!frontend::readPoseFile(o.pose, sm, diag, pose, locs))
+      return 1;
+    bool ok = true;
+    for (const auto &[name, loc] : locs) {
+      uint32_t j = character.findJoint(name);
+      if (j == character_format::kNoIndex || character.joint(j).animatedIndex == character_format::kNoIndex) {
+        diag.error(loc, "'" + name + "' is not an animated joint of the character" +
+                            std::string(j == character_format::kNoIndex ? "" : " (it is a render joint the animation does not drive)"),
+                   static_cast<unsigned>(name.size() + 2));
+        ok = false;
+      }
+    }
+    for (uint32_t k = 0; k < character.animatedCount(); ++k) {
+      std::string name(character.jointName(character.animatedJoint(k)));
+      auto it = pose.find(name);
+      if (it != pose.end())
+        animPose[k] = it->second;
+      else if (!locs.count(name)) {
+        diag.errorInFile(o.pose, "the pose has no matrix for animated joint '" + name + "'");
+        ok = false;
+      }
+    }
+    if (!ok || diag.errorCount() != 0)
+      return 1;
+  }
+
+  std::vector<Mat4> model(character.jointCount()), skin(o.skinning ? character.jointCount() : 0);
+  std::vector<float> scratch(character.scratchFloats());
+  if (!character.evaluate(animPose, model, skin, scratch)) {
+    diag.errorInFile(o.input, "internal error: the pose job refused its buffers");
+    return 1;
+  }
+
+  std::ostringstream os;
+  auto matrices = [&](const char *key, const std::vector<Mat4> &ms) {
+    os << "  \"" << key << "\": {";
+    for (uint32_t j = 0; j < character.jointCount(); ++j)
+      os << (j ? ",\n" : "\n") << "    " << nlohmann::json(std::string(character.jointName(j))).dump()
+         << ": " << matrixText(ms[j]);
+    os << "\n  }";
+  };
+  os << "{\n";
+  if (o.channels) {
+    const Program &p = character.program();
+    auto plugs = [&](const char *key, bool outputs) {
+      os << "    \"" << key << "\": {";
+      bool first = true;
+      for (uint32_t i = 0; i < p.plugCount(); ++i) {
+        if (p.isOutput(i) != outputs)
+          continue;
+        os << (first ? "\n" : ",\n") << "      " << nlohmann::json(std::string(p.plugName(i))).dump()
+           << ": " << number(scratch[i]);
+        first = false;
+      }
+      os << (first ? "}" : "\n    }");
+    };
+    os << "  \"channels\": {\n";
+    plugs("read", false);
+    os << ",\n";
+    plugs("written", true);
+    os << "\n  },\n";
+  }
+  matrices("joints", model);
+  if (o.skinning) {
+    os << ",\n";
+    matrices("skinning", skin);
+  }
+  os << "\n}\n";
+  return writeOutput(o.output, os.str(), diag) ? 0 : 1;
+}
+
+} // namespace
+
+void addPoseCommand(CLI::App &app, int &exitCode) {
+  auto opts = std::make_shared<PoseOptions>();
+  CLI::App *cmd = app.add_subcommand(
+      "pose", "Pose a character: animation model matrices in, Maya-space channels through the "
+              "rig, render-joint model matrices out");
+  cmd->add_option("rig", opts->input, "Rig description (RIG.json) or a compiled character (.rigc)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--pose", opts->pose,
+                  "JSON object: animated joint name -> 16-number model matrix (default: bind pose)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", opts->output, "Output file (default: stdout)");
+  cmd->add_flag("--channels", opts->channels,
+                "Also print the Maya-space channels the expressions read and wrote");
+  cmd->add_flag("--skinning", opts->skinning,
+                "Also print skinning matrices (model * inverse bind model)");
+  cmd->add_option("--write-character", opts->writeCharacter,
+                  "Write the compiled character (.rigc: skeleton + bytecode) an engine loads");
+  addPassFlags(*cmd, opts->passes, /*withOptLevels=*/true);
+  cmd->callback([opts, &exitCode] { exitCode = runPose(*opts); });
+}
+
+} // namespace rigc::tools
