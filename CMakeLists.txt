@@ -48,3 +48,44 @@ endif()
 if(RIGC_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
+
+# ---- Install and package -------------------------------------------------
+# `cmake --install` puts into any prefix: bin/rigc, the runtime library and
+# its headers, the docs and examples, and a CMake package so a game's build
+# says find_package(rigc) and gets rigc::runtime, rigc::rigc and
+# rigc_add_rig() (cmake/RigcRig.cmake). test/install/ checks all of it.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(RIGC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/rigc)
+# The .rigb format version the runtime reads, from its one definition.
+file(STRINGS runtime/include/rigc/Format.h RIGC_FORMAT_VERSION_LINE REGEX "kVersion = [0-9]+;")
+string(REGEX REPLACE ".*kVersion = ([0-9]+);.*" "\\1" RIGC_BYTECODE_FORMAT_VERSION
+       "${RIGC_FORMAT_VERSION_LINE}")
+install(EXPORT rigcTargets NAMESPACE rigc:: DESTINATION ${RIGC_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/rigcConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/cmake/rigcConfig.cmake
+  INSTALL_DESTINATION ${RIGC_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmake/rigcConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cmake/rigcConfig.cmake
+              ${PROJECT_BINARY_DIR}/cmake/rigcConfigVersion.cmake
+              cmake/RigcRig.cmake
+        DESTINATION ${RIGC_INSTALL_CMAKEDIR})
+# The same layout as the checkout, so the pages' relative links hold.
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+# `cpack -G DEB` (or TGZ) in the build tree: the same files as one package.
+set(CPACK_PACKAGE_NAME rigc)
+set(CPACK_PACKAGE_VENDOR "rigc")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Compiler and runtime for Maya rig expressions in game engines")
+set(CPACK_PACKAGE_CONTACT "rigc maintainers")
+set(CPACK_GENERATOR TGZ)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)
+# rigc_add_rig() is also defined in this build tree (it runs the rigc target built
+# here), for rigs compiled as part of rigc's own build; test/install/ checks the
+# installed package's copy.
+include(cmake/RigcRig.cmake)

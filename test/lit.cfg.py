@@ -14,6 +14,7 @@ config.environment["PATH"] = os.pathsep.join(
 config.substitutions.append(("%rigc", os.path.join(config.rigc_tools_dir, "rigc")))
 config.substitutions.append(("%cxx", config.cxx_compiler))
 config.substitutions.append(("%srcroot", config.rigc_src_root))
+config.substitutions.append(("%builddir", config.rigc_obj_root))
 config.substitutions.append(("%python", "python3"))
 
 # The optional suites read ../shared/corpus; they are skipped where it is absent.

@@ -3,7 +3,10 @@
 // Reads expression files, lowers them to IR, runs the optimization pipeline
 // (-O2 by default) and emits one of: the AST, textual IR, bytecode (.rigb,
 // the default), C++ source, JSON or Graphviz. Nothing is written unless the
-// whole run succeeds.
+// whole run succeeds. With --depfile, a successful run also writes a
+// Makefile-syntax depfile, `OUTPUT: input1 input2 ...`, naming every file it
+// read, so a build system (rigc_add_rig in cmake/RigcRig.cmake, Ninja, Make)
+// recompiles the output exactly when one of them changes.
 //
 //===----------------------------------------------------------------------===//
 #include "tools/Commands.h"
@@ -42,6 +45,7 @@ struct CompileOptions {
   bool stats = false;
   bool noWarnings = false;
   bool list = false;
+  std::string depfile;
   PassFlags passes;
 };
 
@@ -142,6 +146,36 @@ int listExpressions(const CompileOptions &o) {
   return writeOutput(o.output, os.str(), diag) ? 0 : 1;
 }
 
+/// A path as one word of a Makefile/Ninja depfile: spaces, '#' and '\\'
+/// before them are backslash-escaped, '$' doubled.
+std::string depfileWord(const std::string &path) {
+  std::string word;
+  for (size_t k = 0; k < path.size(); ++k) {
+    char c = path[k];
+    if (c == ' ' || c == '#') {
+      for (size_t b = k; b > 0 && path[b - 1] == '\\'; --b)
+        word += '\\';
+      word += '\\';
+    }
+    if (c == '$')
+      word += '$';
+    word += c;
+  }
+  return word;
+}
+
+/// Writes `OUTPUT: input1 input2 ...` (the inputs this run read) to
+/// o.depfile, through writeOutput so it is never partial.
+bool writeDepfile(const CompileOptions &o) {
+  SourceManager sm;
+  DiagnosticEngine diag(sm, std::cerr);
+  std::string text = depfileWord(o.output) + ":";
+  for (const std::string &input : o.inputs)
+    text += " " + depfileWord(input);
+  text += "\n";
+  return writeOutput(o.depfile, text, diag);
+}
+
 /// Bytecode size of the rig at one optimization level, for --stats.
 bool bytecodeStats(const ir::Module &lowered, int level, bool strictFp,
                    backend::RigFileStats &stats) {
@@ -161,7 +195,22 @@ bool bytecodeStats(const ir::Module &lowered, int level, bool strictFp,
 }
 } // namespace
 
-static int runCompile(CompileOptions o) {
+static int compileInputs(CompileOptions o);
+
+/// Compiles, then writes the depfile only when the output was written.
+static int runCompile(const CompileOptions &o) {
+  if (!o.depfile.empty() && (o.output.empty() || o.output == "-" || o.list)) {
+    std::cerr << "rigc compile: error: --depfile needs -o FILE (the output the depfile names)"
+              << (o.list ? " and no --list" : "") << "\n";
+    return 2;
+  }
+  int exitCode = compileInputs(o);
+  if (exitCode == 0 && !o.depfile.empty() && !writeDepfile(o))
+    return 1;
+  return exitCode;
+}
+
+static int compileInputs(CompileOptions o) {
   if (o.list)
     return listExpressions(o);
   SourceManager sm;
@@ -268,6 +317,9 @@ void addCompileCommand(CLI::App &app, int &exitCode) {
   cmd->add_flag("--list", opts->list,
                 "List the expression nodes found (inputs, outputs, unit conversions) and whether "
                 "each compiles, with the reason where not; writes no compiled output");
+  cmd->add_option("--depfile", opts->depfile,
+                  "After a successful compile, write FILE listing the inputs read, as "
+                  "'OUTPUT: input1 input2' (Make/Ninja depfile syntax); needs -o");
   addPassFlags(*cmd, opts->passes, /*withOptLevels=*/true);
   cmd->callback([opts, &exitCode] { exitCode = runCompile(*opts); });
 }

@@ -1,0 +1,37 @@
+# examples/engine: a stand-alone game-side build that uses only the installed
+# rigc package. Configure it against any prefix rigc was installed into:
+#
+#   cmake -S examples/engine -B build-engine -G Ninja -DCMAKE_PREFIX_PATH=<prefix>
+#   cmake --build build-engine
+#   build-engine/rig-engine build-engine/seed_rig.rigb examples/engine/seed-pose.txt
+#
+# Two rigs are compiled during the build by rigc_add_rig(), each with its own
+# depfile, so editing one source recompiles only that rig. The arm rig is also
+# emitted as C++ (CPP) for rig-native, which checks the generated code against
+# the VM.
+cmake_minimum_required(VERSION 3.20)
+project(rigc_engine_example LANGUAGES CXX)
+
+find_package(rigc 0.1 REQUIRED)
+
+# Rig sources live beside this example in the rigc tree (or its installed
+# share/doc/rigc/examples); point RIGC_EXAMPLES_DIR elsewhere to use others.
+set(RIGC_EXAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/.." CACHE PATH "where seed-rig.xml and scene/ are")
+
+rigc_add_rig(TARGET seed_rig SOURCES ${RIGC_EXAMPLES_DIR}/seed-rig.xml OPTIONS -O2)
+rigc_add_rig(TARGET arm_rig SOURCES ${RIGC_EXAMPLES_DIR}/scene/arm.ma OPTIONS -O2
+             CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/arm_rig.h)
+
+# The engine links the runtime and nothing else.
+add_executable(rig-engine main.cpp)
+target_link_libraries(rig-engine PRIVATE rigc::runtime)
+add_dependencies(rig-engine seed_rig arm_rig)
+
+add_executable(rig-native native.cpp)
+target_link_libraries(rig-native PRIVATE rigc::runtime)
+get_target_property(arm_header arm_rig RIGC_CPP)
+get_filename_component(arm_header_dir "${arm_header}" DIRECTORY)
+target_include_directories(rig-native PRIVATE ${arm_header_dir})
+# A generated source the target compiles: listing it makes the compile wait for it.
+target_sources(rig-native PRIVATE ${arm_header})
+add_dependencies(rig-native arm_rig)
