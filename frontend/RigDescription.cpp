@@ -154,6 +154,16 @@ struct JsonFile {
         msg = msg.substr(pos);
       d.error(sm->locForOffset(id, std::min(offset, text->size())), "invalid JSON: " + msg);
       return false;
+    } catch (const json::out_of_range &e) {
+      // A number too large for a double ("1e999"): nlohmann names the token but gives no
+      // offset; point at the token (found by fuzz_rig_json, which crashed here).
+      std::string msg = e.what();
+      size_t open = msg.find('\''), close = msg.rfind('\'');
+      std::string token = open < close ? msg.substr(open + 1, close - open - 1) : "";
+      size_t offset = token.empty() ? std::string::npos : text->find(token);
+      d.error(sm->locForOffset(id, offset == std::string::npos ? 0 : offset),
+              "invalid JSON: number '" + token + "' is out of range", static_cast<unsigned>(token.size()));
+      return false;
     }
     return true;
   }

@@ -110,7 +110,7 @@ bool listed(const std::vector<std::string> &names, std::string_view name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-void dump(std::ostream &os, const std::string &banner, const ir::Module &m) {
+void dumpAsIR(std::ostream &os, const std::string &banner, const ir::Module &m) {
   os << "; *** IR Dump " << banner << " ***\n";
   ir::print(m, os);
 }
@@ -126,6 +126,12 @@ std::string twoDigits(size_t n) {
 bool PassManager::run(ir::Module &m, DiagnosticEngine &diag, std::ostream &dumps) {
   PassContext ctx(&diag, &dumps, options_);
   seconds_.assign(passes_.size(), 0.0);
+  auto dump = [this](std::ostream &os, const std::string &banner, const ir::Module &mod) {
+    if (instr_.printer)
+      instr_.printer(os, banner, mod);
+    else
+      dumpAsIR(os, banner, mod);
+  };
 
   auto writeDumpFile = [&](size_t index, std::string_view name) {
     std::filesystem::path path =

@@ -24,6 +24,7 @@
 
 #include "passes/Pass.h"
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -42,6 +43,10 @@ struct Instrumentation {
   bool timePasses = false;
   bool stats = false;
   std::string dumpDir; ///< empty: no dump files
+  /// How a --print-* dump is written; empty means textual IR under a
+  /// `; *** IR Dump After NAME ***` banner. `rigc compile --emit=dot` sets
+  /// it to draw the expression trees instead, one graph per dump.
+  std::function<void(std::ostream &, const std::string &banner, const ir::Module &)> printer;
 };
 
 /// The pass names of an optimization level (0, 1 or 2), in order.

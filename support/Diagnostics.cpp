@@ -11,6 +11,11 @@ uint32_t SourceManager::addBuffer(std::string name, std::string text) {
   Buffer b;
   b.name = std::move(name);
   b.text = std::move(text);
+  // A UTF-8 byte order mark (Windows editors write one) is not text: drop it,
+  // so columns count from the first visible character and carets line up
+  // under the printed source line.
+  if (b.text.size() >= 3 && b.text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+    b.text.erase(0, 3);
   b.lineStarts.push_back(0);
   for (size_t i = 0; i < b.text.size(); ++i) {
     // "\r\n", "\n" and a lone "\r" all end a line.
@@ -26,19 +31,36 @@ uint32_t SourceManager::addBuffer(std::string name, std::string text) {
   return static_cast<uint32_t>(buffers_.size());
 }
 
+namespace {
+/// The largest input file addFile reads (docs/reliability.md "Limits"): the
+/// largest real rig export is a few MiB; a bigger file is refused with an
+/// error rather than read into memory.
+constexpr size_t kMaxSourceFileBytes = size_t(64) << 20;
+} // namespace
+
 uint32_t SourceManager::addFile(const std::string &path, std::string &error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = "cannot open file '" + path + "'";
     return 0;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read in chunks and stop past the limit, so a huge (or endless, e.g. a
+  // pipe) input is refused with a message instead of exhausting memory.
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxSourceFileBytes) {
+      error = "file '" + path + "' is larger than " + std::to_string(kMaxSourceFileBytes >> 20) +
+              " MiB, the limit for one input";
+      return 0;
+    }
+  }
   if (in.bad()) {
     error = "cannot read file '" + path + "'";
     return 0;
   }
-  return addBuffer(path, ss.str());
+  return addBuffer(path, std::move(text));
 }
 
 const std::string &SourceManager::name(uint32_t fileId) const {
@@ -108,14 +130,30 @@ void DiagnosticEngine::report(Severity sev, SourceLoc loc, const std::string &me
   if (loc.line == 0)
     return;
   std::string_view line = sm_.lineText(loc.fileId, loc.line);
+  // A very long line (an XML export on one line, a generated file) is shown
+  // as a window around the column, marked with "...", so one diagnostic
+  // cannot print megabytes of source and padding.
+  constexpr size_t kShownBefore = 256, kShownLine = 512;
+  size_t column = loc.column == 0 ? 0 : loc.column - 1; // 0-based byte in `line`
+  std::string prefix, suffix;
+  if (line.size() > kShownLine) {
+    size_t begin = column > kShownBefore ? std::min(column - kShownBefore, line.size()) : 0;
+    size_t end = std::min(line.size(), begin + kShownLine);
+    if (begin > 0)
+      prefix = "...";
+    if (end < line.size())
+      suffix = "...";
+    line = line.substr(begin, end - begin);
+    column -= std::min(column, begin);
+  }
   // Tabs are kept in the caret line so the caret lines up in any terminal.
-  std::string caret;
-  for (uint32_t c = 1; c < loc.column && c - 1 < line.size(); ++c)
-    caret += line[c - 1] == '\t' ? '\t' : ' ';
+  std::string caret(prefix.size(), ' ');
+  for (size_t c = 0; c < column && c < line.size(); ++c)
+    caret += line[c] == '\t' ? '\t' : ' ';
   caret += '^';
-  for (unsigned i = 1; i < length && loc.column - 1 + i < line.size(); ++i)
+  for (unsigned i = 1; i < length && column + i < line.size(); ++i)
     caret += '~';
-  os_ << line << "\n" << caret << "\n";
+  os_ << prefix << line << suffix << "\n" << caret << "\n";
 }
 
 void DiagnosticEngine::errorInFile(const std::string &file, const std::string &message) {

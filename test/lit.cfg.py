@@ -21,3 +21,9 @@ config.substitutions.append(("%python", "python3"))
 if os.path.isdir(os.path.join(config.shared_dir, "corpus")):
     config.available_features.add("shared-corpus")
     config.substitutions.append(("%shared", os.path.realpath(config.shared_dir)))
+
+# In a RIGC_SANITIZE build the runtime archive carries ASan/UBSan references, so a program
+# linked against it outside this build (the tutorial's engine step) needs the sanitizer
+# runtimes; tests that build such programs say `UNSUPPORTED: sanitizer`.
+if getattr(config, "rigc_sanitize", "OFF").upper() in ("ON", "1", "TRUE", "YES"):
+    config.available_features.add("sanitizer")

@@ -19,13 +19,9 @@
 #include "passes/PassManager.h"
 #include "tools/PassOptions.h"
 #include "tools/ToolSupport.h"
-#if __has_include("backend/CppEmitter.h") && __has_include("backend/JsonEmitter.h") && \
-    __has_include("backend/DotEmitter.h")
 #include "backend/CppEmitter.h"
 #include "backend/DotEmitter.h"
 #include "backend/JsonEmitter.h"
-#define RIGC_HAVE_EMITTERS 1
-#endif
 
 #include <CLI/CLI.hpp>
 
@@ -45,6 +41,7 @@ struct CompileOptions {
   bool stats = false;
   bool noWarnings = false;
   bool list = false;
+  std::string dotGraphs = "all";
   std::string depfile;
   PassFlags passes;
 };
@@ -245,6 +242,14 @@ static int compileInputs(CompileOptions o) {
     lowered = module;
     reportInstructionStats(module, o.passes, std::cerr);
   }
+  if (o.emit == "dot") {
+    // With --emit=dot, --print-after-all and friends draw the trees after
+    // each pass instead of printing IR: one digraph per dump, named for it.
+    o.passes.instrumentation.printer = [&diag](std::ostream &os, const std::string &banner,
+                                               const ir::Module &m) {
+      backend::emitDotTrees(m, os, diag, banner);
+    };
+  }
   if (!runPasses(module, o.passes, diag, std::cerr))
     return 1;
   // A cycle or a plug written twice is an error whatever is emitted.
@@ -275,9 +280,7 @@ static int compileInputs(CompileOptions o) {
       std::fprintf(stderr, "  %-18s %12.2f %8zu %10zu\n", "written", st.averageCodeLength(),
                    st.maxCodeLength, st.fileBytes);
     }
-  }
-#ifdef RIGC_HAVE_EMITTERS
-  else if (o.emit == "cpp") {
+  } else if (o.emit == "cpp") {
     std::ostringstream os;
     if (!backend::emitCpp(module, os, diag, backend::CppOptions{}))
       return 1;
@@ -289,12 +292,13 @@ static int compileInputs(CompileOptions o) {
     text = os.str();
   } else if (o.emit == "dot") {
     std::ostringstream os;
-    if (!backend::emitDot(module, os, diag))
+    backend::DotOptions dot;
+    dot.trees = o.dotGraphs != "deps";
+    dot.dependencies = o.dotGraphs != "trees";
+    if (!backend::emitDot(module, os, diag, dot))
       return 1;
     text = os.str();
-  }
-#endif
-  else {
+  } else {
     std::cerr << "rigc compile: error: --emit=" << o.emit << " is not available in this build\n";
     return 2;
   }
@@ -314,6 +318,9 @@ void addCompileCommand(CLI::App &app, int &exitCode) {
                 "Report instructions per expression and bytecode sizes at -O0, -O1, -O2, and "
                 "per-pass counters");
   cmd->add_flag("-w,--no-warnings", opts->noWarnings, "Do not print warnings");
+  cmd->add_option("--dot", opts->dotGraphs,
+                  "With --emit=dot: draw the expression trees, the plug dependency graph, or all")
+      ->check(CLI::IsMember({"trees", "deps", "all"}));
   cmd->add_flag("--list", opts->list,
                 "List the expression nodes found (inputs, outputs, unit conversions) and whether "
                 "each compiles, with the reason where not; writes no compiled output");

@@ -17,10 +17,7 @@
 #include "tools/EngineRunner.h"
 #include "tools/PassOptions.h"
 #include "tools/ToolSupport.h"
-#if __has_include("backend/CppEngine.h")
 #include "backend/CppEngine.h"
-#define RIGC_HAVE_CPP_ENGINE 1
-#endif
 
 #include <CLI/CLI.hpp>
 
@@ -78,11 +75,7 @@ static int runEval(const EvalOptions &o) {
     ok = backend::writeRigFile(module, bytes, diag) &&
          evaluateRigWithVm(bytes, engine == "vm-recursive", inputs, outputs, diag);
   } else if (engine == "cpp") {
-#ifdef RIGC_HAVE_CPP_ENGINE
     ok = backend::evaluateRigWithGeneratedCpp(module, inputs, outputs, diag);
-#else
-    diag.errorInFile("", "--engine=cpp is not available in this build");
-#endif
   }
   if (!ok || diag.errorCount() != 0)
     return 1;

@@ -96,6 +96,17 @@ bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngin
       msg = msg.substr(pos);
     diag.error(sm.locForOffset(id, offset), "invalid JSON: " + msg);
     return false;
+  } catch (const nlohmann::json::out_of_range &e) {
+    // A number too large for a double ("1e999"): nlohmann names the token but gives no
+    // offset; point at the token (it used to terminate rigc: uncaught).
+    std::string msg = e.what();
+    size_t open = msg.find('\''), close = msg.rfind('\'');
+    std::string token = open < close ? msg.substr(open + 1, close - open - 1) : "";
+    size_t offset = token.empty() ? std::string::npos : text.find(token);
+    diag.error(sm.locForOffset(id, offset == std::string::npos ? 0 : offset),
+               "invalid JSON: number '" + token + "' is out of range",
+               static_cast<unsigned>(token.size()));
+    return false;
   }
   if (!doc.is_object()) {
     diag.error(sm.locForOffset(id, text.find_first_not_of(" \t\r\n\xEF\xBB\xBF")),

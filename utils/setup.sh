@@ -2,8 +2,9 @@
 # Installs, from Debian packages, whatever this machine lacks to build and test rigc.
 # Safe to run again: packages already present are left alone.
 set -euo pipefail
-packages=(cmake ninja-build g++ clang libcli11-dev nlohmann-json3-dev libtinyxml2-dev
-          googletest libgtest-dev libbenchmark-dev llvm-14-tools python3)
+packages=(cmake ninja-build g++ clang libcli11-dev nlohmann-json3-dev libtinyxml2-dev graphviz
+          googletest libgtest-dev libbenchmark-dev llvm-14-tools python3
+          libclang-rt-14-dev)  # the libFuzzer and sanitizer runtimes (utils/fuzz.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -1,0 +1,197 @@
+#!/usr/bin/env python3
+# Writes the table-driven tests of test/errors/ (lexer, parser, lower, readers, ir-parser,
+# rig, maya .test; limits.test, real-life.test and tools.test are written by hand).
+# Each case is an input, the token the diagnostic must point at, and the message the
+# compiler's source builds. The expected line:column, caret and underline come from where
+# that token is in the input, computed here, independently of rigc. Run it after editing the
+# tables:  python3 test/errors/make_tests.py
+import os, re
+OUT = os.path.dirname(os.path.abspath(__file__))
+
+def fc_literal(line):
+    # A source line as a FileCheck pattern: literal, with {{ and [[ escaped.
+    out = ''
+    i = 0
+    while i < len(line):
+        two = line[i:i+2]
+        if two in ('{{', '[['):
+            out += '{{' + re.escape(two) + '}}'
+            i += 2
+        else:
+            out += line[i]
+            i += 1
+    return '{{^}}' + out + '{{$}}'
+
+def caret(line_bytes, col, length):
+    # Columns count bytes; the renderer copies tabs of the source line before the caret.
+    pad = ''.join('\t' if b == 9 else ' ' for b in line_bytes[:col-1])
+    tilde = '~{%d}' % (length - 1) if length > 1 else ''
+    def spaces(n):  # POSIX regex repetition counts stop at 255
+        return ''.join(' {%d}' % min(200, n - i) for i in range(0, n, 200))
+    pad_re = re.sub(r' +', lambda m: spaces(len(m.group(0))), pad)
+    return '{{^' + pad_re + r'\^' + tilde + '$}}'
+
+class Case:
+    def __init__(self, name, ext, text, line, token, message, length=None, nth=0, severity='error',
+                 cmd='compile', extra='', note=None):
+        self.__dict__.update(locals())
+
+def write(fname, header, cases, setup=''):
+    lines = ['# ' + h for h in header.strip().split('\n')]
+    lines.append('# Generated from a table (expected positions are where each offending token is).')
+    lines.append('# RUN: rm -rf %t && split-file %s %t' + setup)
+    sections = []
+    for i, c in enumerate(cases):
+        p = 'C%d' % i
+        src = c.text.encode('utf-8') if isinstance(c.text, str) else c.text
+        srcline = src.split(b'\n')[c.line - 1]
+        if srcline.endswith(b'\r'):
+            srcline = srcline[:-1]
+        tok = c.token.encode('utf-8')
+        at = -1
+        for _ in range(c.nth + 1):
+            at = srcline.find(tok, at + 1)
+        assert at >= 0, (c.name, c.token)
+        col = at + 1
+        length = c.length if c.length is not None else len(tok)
+        f = '%%t/%s.%s' % (c.name, c.ext)
+        o = '%%t/%s.out' % c.name
+        if c.severity == 'error':
+            lines.append('# RUN: not %%rigc %s %s%s -o %s 2>&1 | FileCheck %%s --strict-whitespace --check-prefix=%s' % (c.cmd, f, c.extra, o, p))
+            lines.append('# RUN: not test -e %s' % o)
+        else:
+            lines.append('# RUN: %%rigc %s %s%s -o %s 2>&1 | FileCheck %%s --strict-whitespace --check-prefix=%s' % (c.cmd, f, c.extra, o, p))
+        lines.append('# %s: {{^.*/}}%s.%s:%d:%d: %s: %s{{$}}' % (p, c.name, c.ext, c.line, col, c.severity, re.sub(r'(\{\{|\[\[)', lambda m: '{{' + re.escape(m.group(0)) + '}}', c.message)))
+        if len(srcline) > 512:
+            # Shown as a 512-byte window from max(0, col-1-256), with '...' where cut.
+            begin = max(0, col - 1 - 256)
+            shown = (b'...' if begin else b'') + srcline[begin:begin + 512] + (b'...' if begin + 512 < len(srcline) else b'')
+            lines.append('# %s-NEXT: %s' % (p, fc_literal(shown.decode('utf-8', 'replace'))))
+            srcline = b' ' * (3 if begin else 0) + srcline[begin:begin + 512]
+            col = col - begin + (3 if begin else 0)
+        elif srcline:
+            lines.append('# %s-NEXT: %s' % (p, fc_literal(srcline.decode('utf-8', 'replace'))))
+        else:
+            lines.append('# %s-EMPTY:' % p)
+        lines.append('# %s-NEXT: %s' % (p, caret(srcline, col, length)))
+        if c.note:
+            lines.append('# %s-NEXT: {{.*}}note: %s' % (p, c.note))
+        sections.append((c.name + '.' + c.ext, src))
+    body = '\n'.join(lines) + '\n'
+    for n, s in sections:
+        body += '#--- ' + n + '\n'
+        body = body.encode('utf-8') if isinstance(body, str) else body
+        body += s if s.endswith(b'\n') else s + b'\n'
+        body = body.decode('utf-8', 'surrogateescape')
+    with open(os.path.join(OUT, fname), 'w', encoding='utf-8', errors='surrogateescape', newline='') as fh:
+        fh.write(body)
+
+def X(ixp, o='o0="A.tx"', i='i0="B.ty"'):
+    return '<rig>\n  <expression id="e" ixp="%s" %s %s/>\n</rig>\n' % (ixp, o, i)
+
+lexer = [
+    Case('unterminated-comment', 'expr', 'A.tx = 1; /* never closed\n', 1, '/*', "unterminated '/*' comment"),
+    Case('unexpected-character', 'expr', 'A.tx = B.ty @ 2;\n', 1, '@', "unexpected character '@'"),
+    Case('control-character', 'expr', 'A.tx = B.ty\x01 * 2;\n', 1, '\x01', 'unexpected control character 0x01'),
+    Case('malformed-number', 'expr', 'A.tx = 12abc;\n', 1, '12abc', "malformed number '12abc'"),
+    Case('exponent-without-digits', 'expr', 'A.tx = 1e+x;\n', 1, '1e', "malformed number '1e': exponent has no digits"),
+    Case('input-without-bracket', 'xml', X('.O[0] = .I + 1;'), 2, '.I', "expected '[' after '.I' (write .I[n])", length=3),  # '.I' and the blank where '[' belongs
+    Case('input-without-index', 'xml', X('.O[0] = .I[x];'), 2, '.I[', "expected an index in '.I[...]'"),
+    Case('input-unclosed', 'xml', X('.O[0] = .I[0 + 1;'), 2, '.I[0', "expected ']' to close '.I['", length=5),  # up to the blank where ']' belongs
+    Case('input-index-too-large', 'xml', X('.O[0] = .I[5000];'), 2, '.I[5000]', "index 5000 in '.I[...]' is larger than 4095"),
+    Case('dollar-alone', 'expr', 'A.tx = $ + 1;\n', 1, '$', "expected a variable name after '$'"),
+    Case('node-not-plug', 'expr', 'A.tx = ns:Driver + 1;\n', 1, 'ns:Driver', "'ns:Driver' names a node, not a plug (write Node.attribute)"),
+    Case('plug-bad-bracket', 'expr', 'A.tx = B.weight[x];\n', 1, '[', "expected '[digits]' in plug name"),
+]
+write('lexer.test', '''
+Every diagnostic of frontend/Lexer.cpp not already tested elsewhere (test/frontend:
+unterminated string, unexpected '$', NUL and 0xff bytes), with its location and caret.''', lexer)
+
+parser = [
+    Case('unmatched-brace', 'expr', 'A.tx = B.ty;\n}\n', 2, '}', "unmatched '}'"),
+    Case('vector-component', 'expr', 'float $v = 1;\nA.tx = $v.x;\n', 2, '$v.x', "vector component '$v.x' is not supported: the runtime computes scalars only"),
+    Case('missing-semicolon-decl', 'expr', 'float $a = 1 A.tx = $a;\n', 1, 'A.tx', "expected ';' after the declaration, found 'A.tx'"),
+    Case('prefix-increment', 'expr', 'float $a = 1;\n++$a;\nA.tx = $a;\n', 2, '++', "prefix '++' is not supported; write '$x = $x + 1;'"),
+    Case('assign-to-input', 'xml', X('.I[0] = 1; .O[0] = 2;'), 2, '.I[0]', "cannot assign to input '.I[0]': inputs are read-only"),
+    Case('expected-statement', 'expr', 'A.tx = 1;\n) A.ty = 2;\n', 2, ')', "expected a statement (an assignment to .O[n], Node.attr or $local, a declaration, 'if' or a block), found ')'"),
+    Case('unused-call', 'expr', 'sin(B.ty);\nA.tx = 1;\n', 1, 'sin', "the result of 'sin(...)' is not used; assign it to an output or a local"),
+    Case('plug-without-node', 'expr', 'translateX = B.ty;\n', 1, 'translateX', "'translateX' has no node: write plugs as Node.translateX (the expression's default object is not known here)"),
+    Case('unclosed-block', 'expr', 'if (B.ty > 0) {\n  A.tx = 1;\n', 3, '', "expected '}' before end of input", length=1, note="to match this '{'"),
+    Case('decl-without-name', 'expr', 'float = 2;\nA.tx = 1;\n', 1, '=', "expected a variable name ($name) after 'float', found '='"),
+    Case('array-variable', 'expr', 'float $a[3];\nA.tx = 1;\n', 1, '[', "array variables are not supported: the runtime computes scalars only"),
+    Case('expected-assign', 'expr', 'A.tx + 1;\n', 1, '+', "expected '=' after plug name 'A.tx', found '+'"),
+    Case('assign-in-expression', 'expr', 'A.tx = (B.ty = 1);\n', 1, '= 1', "'=' assigns and cannot be used inside an expression; write '==' to compare", length=1),
+    Case('shift-operator', 'expr', 'A.tx = B.ty << 2;\n', 1, '<<', "'<<' is a MEL vector bracket; vectors are not supported (there is no shift operator)"),
+    Case('keyword-as-value', 'expr', 'A.tx = else;\n', 1, 'else', "keyword 'else' cannot be used as a value"),
+    Case('unknown-name', 'expr', 'A.tx = foo + 1;\n', 1, 'foo', "unknown name 'foo': write plugs as Node.attribute, locals as $name, and calls as name(...)"),
+]
+write('parser.test', '''
+Diagnostics of frontend/Parser.cpp not already tested in test/frontend (syntax-errors.expr,
+unsupported-mel.expr, unknown-function.expr, arity.expr), with location and caret.''', parser)
+
+lower = [
+    Case('redeclared-type', 'expr', 'float $a = 1;\nint $a = 2;\nA.tx = $a;\n', 2, '$a', "'$a' is redeclared with a different type", note='previous declaration is here'),
+    Case('redeclared', 'expr', 'float $a = 1;\nfloat $a = 2;\nA.tx = $a;\n', 2, '$a', "redeclaration of '$a'; this is an assignment to the existing variable", severity='warning'),
+    Case('read-output', 'xml', X('.O[0] = 1; .O[1] = .O[0] + 1;', o='o0="A.tx" o1="A.ty"'), 2, '.O[0] +', "cannot read output '.O[0]': outputs are write-only (use a local variable to reuse the value)", length=5),
+]
+write('lower.test', '''
+Diagnostics of frontend/Lower.cpp not already tested in test/frontend (undeclared-local,
+read-assigned-plug, division-by-zero, int-division-warning), with location and caret.''', lower)
+
+readers = [
+    Case('no-ixp', 'xml', '<rig>\n  <expression id="e" o0="A.tx"/>\n</rig>\n', 2, '<expression', "<expression> element has no 'ixp' attribute (the expression text)"),
+    Case('bad-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="0 abc"/>\n</rig>\n', 2, '<expression', "invalid number 'abc' in the 'init' attribute", length=1),
+    Case('plug-index-too-large', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" i5000="B.ty"/>\n</rig>\n', 2, '<expression', "attribute 'i5000' has an index larger than 4095", length=1),
+    Case('extra-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="1 2"/>\n</rig>\n', 2, '<expression', "'init' has 2 values but the expression has 1 output(s); the extra values are ignored", length=1, severity='warning'),
+    Case('named-plug-in-ixp', 'xml', X('.O[0] = B.ty;'), 2, 'B.ty', "named plug 'B.ty' in internal expression text: internal text reads inputs as .I[n]"),
+    Case('named-output-in-ixp', 'xml', X('A.tx = 1;'), 2, 'A.tx', "named plug 'A.tx' in internal expression text: internal text writes outputs as .O[n]"),
+    Case('internal-ref-in-expr', 'expr', 'A.tx = .I[0];\n', 1, '.I[0]', "internal reference '.I[0]' in Expression Editor text; write the plug name (Node.attribute)"),
+    Case('internal-out-in-expr', 'expr', '.O[0] = 1;\n', 1, '.O[0]', "internal reference '.O[0]' in Expression Editor text; write the plug name (Node.attribute)"),
+]
+write('readers.test', '''
+Diagnostics of frontend/Readers.cpp (XML export and Expression Editor text) not already tested
+in test/frontend, with location and caret.''', readers)
+
+ir_cases = [
+    Case('name-after-sigil', 'rir', 'expr @f() -> ("x" init 0) {\n  % = const 1\n  output 0, %0\n}\n', 2, '%', "expected a name after '%'", cmd='opt'),
+    Case('unknown-escape', 'rir', 'expr @f("a\\q") -> ("x" init 0) {\n  %0 = const 1\n  output 0, %0\n}\n', 1, '\\q', "unknown escape sequence in string", length=1, cmd='opt'),
+    Case('expected-number', 'rir', 'expr @f() -> ("x" init 0) {\n  %0 = const x\n  output 0, %0\n}\n', 2, 'x', "expected a number after 'const', found 'x'", cmd='opt'),
+    Case('input-index-negative', 'rir', 'expr @f("a") -> ("x" init 0) {\n  %0 = input -1\n  output 0, %0\n}\n', 2, '-1', "an input index must be a non-negative integer, got '-1'", cmd='opt'),
+    Case('expected-instruction', 'rir', 'expr @f() -> ("x" init 0) {\n  const 1\n  output 0, %0\n}\n', 2, 'const', "expected an instruction, 'output' or '}', found 'const'", cmd='opt'),
+    Case('value-after-comma', 'rir', 'expr @f() -> ("x" init 0) {\n  %0 = const 1\n  %1 = add %0, \n  output 0, %1\n}\n', 4, 'output', "expected a value after ',', found 'output'", cmd='opt'),
+    Case('output-twice', 'rir', 'expr @f() -> ("x" init 0) {\n  %0 = const 1\n  output 0, %0\n  output 0, %0\n}\n', 4, '0', "output 0 is assigned twice", cmd='opt'),
+]
+write('ir-parser.test', '''
+Diagnostics of ir/Parser.cpp (rigc opt on textual IR) not already tested in test/ir
+(parse-errors.rir, syntax-errors.rir, verify-errors.rir), with location and caret.''', ir_cases)
+
+TWO = '<rig>\n  <expression id="a" ixp=".O[0] = .I[0] * 2;" o0="A.tx" i0="B.ty"/>\n  <expression id="b" ixp=".O[0] = .I[0] + 1;" o0="A.tx" i0="B.tz"/>\n</rig>\n'
+CYC = '<rig>\n  <expression id="a" ixp=".O[0] = .I[0] * 2;" o0="A.tx" i0="B.ty"/>\n  <expression id="b" ixp=".O[0] = .I[0] + 1;" o0="B.ty" i0="A.tx"/>\n</rig>\n'
+TWICE = '<rig>\n  <expression id="a" ixp=".O[0] = 1; .O[1] = 2;" o0="A.tx" o1="A.tx"/>\n</rig>\n'
+MANY = '<rig>\n  <expression id="wide" ixp=".O[0] = ' + ' + '.join('.I[%d]' % i for i in range(300)) + ';" o0="A.tx" ' + ' '.join('i%d="B%d.ty"' % (i, i) for i in range(300)) + '/>\n</rig>\n'
+# Rig errors are located at the expression's text (the function's location).
+rig = [
+    Case('duplicate-output', 'xml', TWO, 3, '.O[0]', "plug 'A.tx' is written by both '@a' and '@b'", length=1),
+    Case('written-twice', 'xml', TWICE, 2, '.O[0]', "plug 'A.tx' is written twice by '@a'", length=1),
+    Case('missing-input', 'xml', '<rig>\n  <expression id="a" ixp=".O[0] = .I[0] * 2;" o0="A.tx" i0="Nobody.ty"/>\n</rig>\n', 2, '.O[0]', "missing input 'Nobody.ty' (read by '@a')", length=1, cmd='eval', extra=' --inputs %t/empty.json'),
+    Case('too-many-inputs', 'xml', MANY, 2, '.O[0]', "expression '@wide' has 300 inputs; at most 256 fit in one expression", length=1),
+]
+write('rig.test', '''
+Rig-level diagnostics (ir/Rig.cpp, backend/RigFile.cpp, backend/Bytecode.cpp): two expressions
+writing one plug (both named), a plug a rig reads that nothing provides (at eval time), and
+the bytecode's per-expression limits. Dependency cycles are tested in test/eval.''', rig,
+      setup=" && echo '{}' > %t/empty.json")
+
+ma = lambda body: '//Maya ASCII 2020 scene\n' + body
+maya = [
+    Case('ixp-not-string', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" 3;\n'), 3, '".ixp"', "expression 'e1': .ixp is not a string value", length=1),
+    Case('maya-named-read', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" ".O[0] = B.ty;";\nconnectAttr "e1.out[0]" "A.tx";\n'), 3, 'B.ty', "plug 'B.ty' in the internal text of expression 'e1': .ixp reads inputs as .I[n]"),
+    Case('maya-named-write', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" "A.tx = 1;";\n'), 3, 'A.tx', "plug 'A.tx' assigned in the internal text of expression 'e1': .ixp writes outputs as .O[n]"),
+]
+maya += [
+    Case('maya-fan-out', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" ".O[0] = 1;";\nconnectAttr "e1.out[0]" "A.tx";\nconnectAttr "e1.out[0]" "C.tx";\n'), 2, 'createNode', "expression 'e1': .O[0] also drives 'C.translateX'; only its first destination 'A.translateX' is compiled", length=1, severity='warning'),
+    Case('maya-no-ixp', 'ma', ma('createNode expression -n "e1";\ncreateNode expression -n "e2";\n\tsetAttr ".ixp" -type "string" ".O[0] = 1;";\nconnectAttr "e2.out[0]" "A.tx";\n'), 2, 'createNode', "expression node 'e1' has no .ixp text; skipped", length=1, severity='warning'),
+]
+write('maya.test', '''
+Diagnostics of frontend/MayaAscii.cpp not already tested in test/maya (errors.test: MEL
+command in .ixp, unknown function, unterminated string), with location and caret.''', maya)
