@@ -41,6 +41,10 @@ std::string outputPlugName(const ir::Function &f, unsigned index) {
 std::vector<std::string> rigPlugNames(const ir::Module &m) {
   std::vector<std::string> names;
   for (const ir::Function &f : m.functions) {
+    // A function with no outputs computes nothing, and the .rigb (one record
+    // per output) has no plug of it either: both tables must stay alike.
+    if (f.outputs.empty())
+      continue;
     for (unsigned i = 0; i < f.inputs.size(); ++i)
       names.push_back(inputPlugName(f, i));
     for (unsigned o = 0; o < f.outputs.size(); ++o)
