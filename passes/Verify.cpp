@@ -1,4 +1,4 @@
-//===- VerifyModule.cpp - the IR invariants as a pass ----------------------===//
+//===- Verify.cpp - the IR invariants as a pass ---------------------------===//
 //
 // Runs ir::verify over the module (arity, SSA order, input indices, outputs
 // defined, unique names) and fails the pipeline on the first broken function,

@@ -1,4 +1,4 @@
-//===- FuseMultiplyAdd.cpp - add/sub of a mul becomes one ternary op -------===//
+//===- FuseMadd.cpp - add/sub of a mul becomes one ternary op -------------===//
 //
 // The seed talk's bytecode has ternary nodes for a product combined with a
 // third value; this pass forms them, bottom-up, checking the FIRST operand of

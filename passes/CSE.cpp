@@ -1,4 +1,4 @@
-//===- CommonSubexpressions.cpp - share identical instructions -------------===//
+//===- CSE.cpp - share identical instructions -----------------------------===//
 //
 // Gives every distinct computation one instruction: two instructions with the
 // same op, the same immediate (constant bits, input index) and the same

@@ -1,4 +1,4 @@
-//===- AffineCanonicalize.cpp - linear combinations in one fixed form ------===//
+//===- AffineCanon.cpp - linear combinations in one fixed form ------------===//
 //
 // Artists write the same linear map many ways: `(x - 102.79)/15`,
 // `((x-25)/4) + y/-60`, `-12 + x/-30 + y/30`. This pass collects every maximal

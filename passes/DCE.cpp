@@ -1,4 +1,4 @@
-//===- DeadCodeElimination.cpp - drop what no output reads -----------------===//
+//===- DCE.cpp - drop what no output reads --------------------------------===//
 //
 // Keeps the instructions some output depends on, in their order, and drops
 // the rest (the leftovers of every rewriting pass, and what the frontend

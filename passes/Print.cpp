@@ -1,4 +1,4 @@
-//===- PrintModule.cpp - print the IR where the pipeline stands ------------===//
+//===- Print.cpp - print the IR where the pipeline stands -----------------===//
 //
 // Writes the module to the dump stream (stderr in the tools) as textual IR
 // that `rigc opt` reads back, so `--passes=a,print,b` shows the IR between a
