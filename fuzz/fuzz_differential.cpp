@@ -43,6 +43,7 @@
 #include "passes/PassManager.h"
 #include "rigc/Program.h"
 #include "test/support/RandomExpr.h"
+#include "test/support/RunPipeline.h"
 
 #include <algorithm>
 #include <bit>
@@ -61,18 +62,7 @@ bool sameBits(float a, float b) {
 }
 
 bool optimize(ir::Module &m, int level, bool strictFp, std::string &errors) {
-  passes::PassOptions options;
-  options.strictFp = strictFp;
-  passes::PassManager pm(options);
-  if (!pm.addPasses(passes::pipelineForLevel(level, strictFp), errors))
-    return false;
-  SourceManager sm;
-  std::ostringstream diagText, dumps;
-  DiagnosticEngine diag(sm, diagText);
-  diag.setWarningsEnabled(false);
-  bool ok = pm.run(m, diag, dumps);
-  errors += diagText.str();
-  return ok && diag.errorCount() == 0;
+  return rigc::testing::runLevel(m, level, errors, strictFp);
 }
 
 /// Every value -O0 computes, to know whether the sample is finite and its scale.

@@ -15,6 +15,8 @@
 #include "frontend/Frontend.h"
 #include "ir/Interpreter.h"
 
+#include "test/support/SystemCompiler.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -33,11 +35,7 @@ std::string corpusPath(const std::string &name) {
   return std::string(RIGC_SOURCE_DIR) + "/../shared/corpus/" + name;
 }
 
-bool haveCompiler() {
-  const char *cxx = std::getenv("RIGC_CXX");
-  std::string command = std::string(cxx && *cxx ? cxx : "c++") + " --version >/dev/null 2>&1";
-  return std::system(command.c_str()) == 0;
-}
+bool haveCompiler() { return rigc::testing::haveSystemCompiler(); }
 
 uint32_t bitsOf(float v) {
   uint32_t b;

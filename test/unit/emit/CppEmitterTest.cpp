@@ -16,6 +16,8 @@
 #include "ir/Rig.h"
 #include "rigc/Program.h"
 
+#include "test/support/SystemCompiler.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,11 +32,7 @@ using namespace rigc::backend;
 
 namespace {
 
-bool haveCompiler() {
-  const char *cxx = std::getenv("RIGC_CXX");
-  std::string command = std::string(cxx && *cxx ? cxx : "c++") + " --version >/dev/null 2>&1";
-  return std::system(command.c_str()) == 0;
-}
+bool haveCompiler() { return rigc::testing::haveSystemCompiler(); }
 
 uint32_t bitsOf(float v) {
   uint32_t b;

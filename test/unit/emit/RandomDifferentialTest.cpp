@@ -22,6 +22,8 @@
 #include "test/support/RandomExpr.h"
 #include "test/support/RunPipeline.h"
 
+#include "test/support/SystemCompiler.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,11 +36,7 @@ namespace {
 
 using namespace rigc;
 
-bool haveCompiler() {
-  const char *cxx = std::getenv("RIGC_CXX");
-  std::string command = std::string(cxx && *cxx ? cxx : "c++") + " --version >/dev/null 2>&1";
-  return std::system(command.c_str()) == 0;
-}
+bool haveCompiler() { return rigc::testing::haveSystemCompiler(); }
 
 bool sameBits(float a, float b) {
   if (std::isnan(a) && std::isnan(b))
