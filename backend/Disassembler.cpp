@@ -1,7 +1,9 @@
 //===- Disassembler.cpp - .rigb to text ----------------------------------------===//
 //
 // Works only on code the runtime verifier accepted, so the tree walk is at
-// most format::kMaxDepth deep and every index is in range.
+// most format::kMaxDepth deep and every index is in range. A file written
+// without plug names lists each plug as "#" and its FNV-1a hash, the only
+// identity it keeps.
 //
 //===----------------------------------------------------------------------===//
 #include "backend/Disassembler.h"
@@ -60,6 +62,12 @@ std::string hex(uint32_t v, int digits) {
   return buf;
 }
 
+/// A plug as the listing names it: its name, or "#" and its hash in a file
+/// written without names (the spelling the plug table line shows).
+std::string plugLabel(const Program &p, uint32_t plug) {
+  return p.hasPlugNames() ? std::string(p.plugName(plug)) : "#" + hex(p.plugHash(plug), 8);
+}
+
 } // namespace
 
 std::string slideFormOfCode(std::span<const uint8_t> code) {
@@ -75,16 +83,17 @@ std::string disassemble(const Program &p, size_t fileBytes) {
                     std::to_string(p.expressionCount()) + " expressions, " +
                     std::to_string(fileBytes) + " bytes, max depth " +
                     std::to_string(p.maxRecursionDepth()) + ", max stack " +
-                    std::to_string(p.maxStackDepth()) + "\n";
+                    std::to_string(p.maxStackDepth()) +
+                    (p.hasPlugNames() ? "" : ", plug names stripped") + "\n";
   for (uint32_t i = 0; i < p.plugCount(); ++i)
-    out += "plug " + std::to_string(i) + " 0x" + hex(p.plugHash(i), 8) + " " +
-           std::string(p.plugName(i)) + "\n";
+    out += "plug " + std::to_string(i) + " 0x" + hex(p.plugHash(i), 8) + " " + plugLabel(p, i) +
+           "\n";
   for (uint32_t e = 0; e < p.expressionCount(); ++e) {
     const ExpressionView x = p.expression(e);
-    out += "expr " + std::to_string(e) + ": " + std::string(p.plugName(x.outputPlug)) + " init " +
+    out += "expr " + std::to_string(e) + ": " + plugLabel(p, x.outputPlug) + " init " +
            ir::formatFloat(x.init) + " inputs (";
     for (size_t k = 0; k < x.inputPlugs.size(); ++k)
-      out += (k ? ", " : "") + std::string(p.plugName(x.inputPlugs[k]));
+      out += (k ? ", " : "") + plugLabel(p, x.inputPlugs[k]);
     out += ") constants (";
     for (size_t k = 0; k < x.constants.size(); ++k)
       out += (k ? ", " : "") + ir::formatFloat(x.constants[k]);
@@ -109,7 +118,7 @@ std::string disassemble(const Program &p, size_t fileBytes) {
         const bool constant =
             info.cls == NodeClass::Constant || info.cls == NodeClass::WideConstant;
         line += "  " + (constant ? ir::formatFloat(x.constants[index])
-                                 : std::string(p.plugName(x.inputPlugs[index])));
+                                 : plugLabel(p, x.inputPlugs[index]));
         if (isWide(info.cls))
           ++k;
         while (open > 0 && --missing[open - 1] == 0)

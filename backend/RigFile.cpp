@@ -1,8 +1,10 @@
 //===- RigFile.cpp - the .rigb writer ----------------------------------------===//
 //
 // Plugs are numbered in bytewise order of their names, so the numbering
-// depends only on the set of plugs and matches the generated C++. Every
-// multi-byte field is written little-endian byte by byte, whatever the host.
+// depends only on the set of plugs and matches the generated C++ (and a file
+// without names numbers its plugs as the one with them). Every fixed field is
+// written little-endian byte by byte, whatever the host; every count and
+// index is a varint in its one canonical spelling (format::appendVarint).
 //
 //===----------------------------------------------------------------------===//
 #include "backend/RigFile.h"
@@ -11,8 +13,11 @@
 #include "rigc/Format.h"
 #include "rigc/Program.h"
 
+#include <algorithm>
 #include <bit>
-#include <map>
+#include <cstdio>
+#include <string_view>
+#include <unordered_map>
 
 namespace rigc::backend {
 
@@ -45,9 +50,11 @@ bool encodeRig(const ir::Module &m, std::vector<EncodedExpression> &records,
 }
 
 namespace {
+/// Appends little-endian fixed fields and varints, byte by byte whatever the host.
 class Writer {
 public:
   explicit Writer(std::vector<uint8_t> &out) : out_(out) {}
+  size_t size() const { return out_.size(); }
   void u8(uint8_t v) { out_.push_back(v); }
   void u16(uint16_t v) {
     u8(uint8_t(v));
@@ -58,34 +65,36 @@ public:
       u8(uint8_t(v >> s));
   }
   void f32(float v) { u32(std::bit_cast<uint32_t>(v)); }
-  void pad() {
-    while (out_.size() % 4 != 0)
-      u8(0);
-  }
-  void patch32(size_t at, uint32_t v) {
-    for (int s = 0; s < 32; s += 8)
-      out_[at + s / 8] = uint8_t(v >> s);
-  }
+  void varint(uint32_t v) { format::appendVarint(out_, v); }
 
 private:
   std::vector<uint8_t> &out_;
 };
+
+std::string hex32(uint32_t v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%08x", v);
+  return buf;
+}
 } // namespace
 
 bool serializeRig(const std::vector<EncodedExpression> &records, std::vector<uint8_t> &out,
-                  DiagnosticEngine &diag, RigFileStats *stats) {
+                  DiagnosticEngine &diag, RigFileStats *stats, const RigFileOptions &options) {
   out.clear();
-  std::map<std::string, uint32_t> plugIndex; // bytewise order
+  // The distinct plug names in bytewise order (string_view compares bytes as
+  // unsigned, as std::string does), then a hash map from name to number.
+  std::vector<std::string_view> plugs;
   for (const EncodedExpression &e : records) {
     for (const std::string &in : e.inputPlugs)
-      plugIndex.emplace(in, 0);
-    plugIndex.emplace(e.outputPlug, 0);
+      plugs.push_back(in);
+    plugs.push_back(e.outputPlug);
   }
-  std::vector<const std::string *> plugs;
-  for (auto &[name, index] : plugIndex) {
-    index = uint32_t(plugs.size());
-    plugs.push_back(&name);
-  }
+  std::sort(plugs.begin(), plugs.end());
+  plugs.erase(std::unique(plugs.begin(), plugs.end()), plugs.end());
+  std::unordered_map<std::string_view, uint32_t> plugIndex;
+  plugIndex.reserve(plugs.size());
+  for (uint32_t i = 0; i < plugs.size(); ++i)
+    plugIndex.emplace(plugs[i], i);
   if (plugs.size() > format::kMaxPlugs || records.size() > format::kMaxExpressions) {
     diag.error(SourceLoc{}, "the rig has " + std::to_string(plugs.size()) + " plugs and " +
                                 std::to_string(records.size()) +
@@ -94,76 +103,120 @@ bool serializeRig(const std::vector<EncodedExpression> &records, std::vector<uin
                                 std::to_string(format::kMaxExpressions));
     return false;
   }
-  for (const std::string *name : plugs)
-    if (name->empty() || name->size() > format::kMaxNameLength) {
-      diag.error(SourceLoc{}, "plug name '" + name->substr(0, 64) + "' is empty or longer than " +
+  for (std::string_view name : plugs)
+    if (name.empty() || name.size() > format::kMaxNameLength) {
+      diag.error(SourceLoc{}, "plug name '" + std::string(name.substr(0, 64)) +
+                                  "' is empty or longer than " +
                                   std::to_string(format::kMaxNameLength) + " bytes");
       return false;
     }
+  // The runtime binds a file without names by hash, and refuses two plugs
+  // with one hash in any file, so a collision is an error whatever the option.
+  std::unordered_map<uint32_t, std::string_view> byHash;
+  byHash.reserve(plugs.size());
+  for (std::string_view name : plugs) {
+    const uint32_t h = format::fnv1a32(name);
+    auto [it, inserted] = byHash.emplace(h, name);
+    if (!inserted) {
+      diag.error(SourceLoc{}, "plugs '" + std::string(it->second) + "' and '" + std::string(name) +
+                                  "' have the same FNV-1a hash " + hex32(h) +
+                                  "; a .rigb identifies plugs by hash, so rename one of them");
+      return false;
+    }
+  }
 
-  unsigned maxRecursion = 0, maxStack = 0;
-  std::vector<format::CodeShape> shapes(records.size());
   for (size_t i = 0; i < records.size(); ++i) {
     const EncodedExpression &e = records[i];
+    format::CodeShape shape;
     std::string message;
     if (!format::checkCode(e.code, unsigned(e.constants.size()), unsigned(e.inputPlugs.size()),
-                           shapes[i], message)) {
+                           shape, message)) {
       diag.error(SourceLoc{}, "expression writing '" + e.outputPlug + "': " + message);
       return false;
     }
-    maxRecursion = std::max(maxRecursion, shapes[i].recursionDepth);
-    maxStack = std::max(maxStack, shapes[i].stackDepth);
   }
 
+  RigFileStats s;
   Writer w(out);
   for (uint8_t m : format::kMagic)
     w.u8(m);
   w.u16(format::kVersion);
   w.u8(format::kLittleEndian);
-  w.u8(0);
-  w.u32(0); // file size, patched at the end
-  w.u32(uint32_t(plugs.size()));
-  w.u32(uint32_t(records.size()));
-  size_t nameBytes = 0;
-  for (const std::string *name : plugs)
-    nameBytes += name->size();
-  w.u32(uint32_t(nameBytes));
-  w.u16(uint16_t(maxRecursion));
-  w.u16(uint16_t(maxStack));
-  w.u32(0);
-  uint32_t nameOffset = 0;
-  for (const std::string *name : plugs) {
-    w.u32(format::fnv1a32(*name));
-    w.u32(nameOffset);
-    w.u32(uint32_t(name->size()));
-    nameOffset += uint32_t(name->size());
-  }
-  for (const std::string *name : plugs)
-    for (char c : *name)
+  w.u8(options.plugNames ? format::kFlagPlugNames : 0);
+  w.varint(uint32_t(plugs.size()));
+  w.varint(uint32_t(records.size()));
+  s.headerBytes = w.size();
+  for (std::string_view name : plugs) {
+    if (!options.plugNames) {
+      w.u32(format::fnv1a32(name));
+      s.plugTableBytes += 4;
+      continue;
+    }
+    w.varint(uint32_t(name.size()));
+    s.plugTableBytes += format::varintSize(uint32_t(name.size()));
+    for (char c : name)
       w.u8(uint8_t(c));
-  w.pad();
-  RigFileStats s;
-  for (size_t i = 0; i < records.size(); ++i) {
-    const EncodedExpression &e = records[i];
-    w.u32(plugIndex.at(e.outputPlug));
-    w.f32(e.init);
-    w.u16(uint16_t(e.inputPlugs.size()));
-    w.u16(uint16_t(e.constants.size()));
-    w.u16(uint16_t(e.code.size()));
-    w.u8(uint8_t(shapes[i].recursionDepth));
-    w.u8(uint8_t(shapes[i].stackDepth));
+    s.nameBytes += name.size();
+  }
+  // The constant pool: each distinct bit pattern once, the most used first
+  // (ties in order of first use), so the common constants get one-byte
+  // indices. The numbering depends only on the records, never on the host.
+  struct PoolEntry {
+    uint32_t bits;
+    size_t count, firstUse;
+  };
+  std::vector<PoolEntry> entries;
+  std::unordered_map<uint32_t, uint32_t> poolIndex; // bits -> entry, then -> pool index
+  size_t use = 0;
+  for (const EncodedExpression &e : records)
+    for (float c : e.constants) {
+      const uint32_t bits = std::bit_cast<uint32_t>(c);
+      auto [it, inserted] = poolIndex.emplace(bits, uint32_t(entries.size()));
+      if (inserted)
+        entries.push_back({bits, 0, use});
+      ++entries[it->second].count;
+      ++use;
+    }
+  // A total order (first uses differ), so no tie depends on the sort.
+  std::sort(entries.begin(), entries.end(), [](const PoolEntry &a, const PoolEntry &b) {
+    return a.count != b.count ? a.count > b.count : a.firstUse < b.firstUse;
+  });
+  std::vector<uint32_t> pool;
+  pool.reserve(entries.size());
+  for (const PoolEntry &entry : entries) {
+    poolIndex[entry.bits] = uint32_t(pool.size());
+    pool.push_back(entry.bits);
+  }
+  w.varint(uint32_t(pool.size()));
+  for (uint32_t bits : pool)
+    w.u32(bits);
+  s.constantBytes = format::varintSize(uint32_t(pool.size())) + 4 * pool.size();
+
+  for (const EncodedExpression &e : records) {
+    size_t start = w.size();
+    // +0.0 (bits 0, the usual init) is the absent init; -0.0 is stored.
+    const bool hasInit = std::bit_cast<uint32_t>(e.init) != 0;
+    w.varint(plugIndex.at(e.outputPlug));
+    w.varint(uint32_t(e.inputPlugs.size()) << 1 | (hasInit ? format::kRecordHasInit : 0));
+    w.varint(uint32_t(e.constants.size()));
+    w.varint(uint32_t(e.code.size()));
+    if (hasInit)
+      w.f32(e.init);
+    s.recordBytes += w.size() - start;
+    start = w.size();
     for (const std::string &in : e.inputPlugs)
-      w.u32(plugIndex.at(in));
+      w.varint(plugIndex.at(in));
+    s.inputBytes += w.size() - start;
+    start = w.size();
     for (float c : e.constants)
-      w.f32(c);
+      w.varint(poolIndex.at(std::bit_cast<uint32_t>(c)));
+    s.constantIndexBytes += w.size() - start;
     for (uint8_t b : e.code)
       w.u8(b);
-    w.pad();
     s.codeBytes += e.code.size();
     s.maxCodeLength = std::max(s.maxCodeLength, e.code.size());
     s.constants += e.constants.size();
   }
-  w.patch32(8, uint32_t(out.size()));
   s.fileBytes = out.size();
   s.plugs = plugs.size();
   s.expressions = records.size();
@@ -173,10 +226,10 @@ bool serializeRig(const std::vector<EncodedExpression> &records, std::vector<uin
 }
 
 bool writeRigFile(const ir::Module &m, std::vector<uint8_t> &out, DiagnosticEngine &diag,
-                  RigFileStats *stats) {
+                  RigFileStats *stats, const RigFileOptions &options) {
   out.clear();
   std::vector<EncodedExpression> records;
-  if (!encodeRig(m, records, diag) || !serializeRig(records, out, diag, stats)) {
+  if (!encodeRig(m, records, diag) || !serializeRig(records, out, diag, stats, options)) {
     out.clear();
     return false;
   }

@@ -1,10 +1,13 @@
 //===- RigFile.h - write a module as a .rigb file --------------------------===//
 //
-// The binary a game ships (layout in docs/bytecode.md, constants in
-// runtime/include/rigc/Format.h): a header, the rig's plug table (every plug
-// name once, with its FNV-1a 32 hash, the talk's "unique joint hash name"),
-// then one record per output tree in dependency order (ir::orderByDependency)
-// with its output plug, input plugs, init value, float32 constants and code.
+// The binary a game ships (format version 2; layout in docs/bytecode.md,
+// constants in runtime/include/rigc/Format.h): a header, the rig's plug table
+// (every plug name once, or with --plug-names=strip only its FNV-1a 32 hash,
+// the talk's "unique joint hash name"), then one record per output tree in
+// dependency order (ir::orderByDependency) with its output plug, input plugs,
+// init value, constants (indices into one rig-wide pool of distinct float32
+// values) and code, in varints where a count or index goes. Two plugs with one hash are an error, names kept or not, because the
+// runtime binds a file without names by hash.
 //
 // Plugs with an empty name (internal-form text) get a name of their own,
 // "<function>.I[n]" / "<function>.O[n]" (backend::inputPlugName), so they
@@ -28,14 +31,27 @@
 
 namespace rigc::backend {
 
-/// Sizes of a written file, for `--stats`.
+/// How to write the file.
+struct RigFileOptions {
+  bool plugNames = true; ///< store the names (`--plug-names=keep`), or only the hashes
+};
+
+/// Sizes of a written file, for `--stats`. The byte counts of the sections
+/// (header .. code) add up to fileBytes.
 struct RigFileStats {
   size_t fileBytes = 0;
+  size_t headerBytes = 0;     ///< magic, version, flags, the two counts
+  size_t plugTableBytes = 0;  ///< name-length varints, or the u32 hashes when stripped
+  size_t nameBytes = 0;       ///< the names themselves (0 when stripped)
+  size_t recordBytes = 0;     ///< per-record varints (output, counts, code length) and init values
+  size_t inputBytes = 0;      ///< input plug index varints
+  size_t constantBytes = 0;   ///< the constant pool: its size varint and float32 values
+  size_t constantIndexBytes = 0; ///< per-record pool index varints
   size_t plugs = 0;
   size_t expressions = 0;
   size_t codeBytes = 0;       ///< sum of code lengths
   size_t maxCodeLength = 0;
-  size_t constants = 0;       ///< sum of constant-table sizes
+  size_t constants = 0;       ///< sum of constant-table sizes (references, not pool entries)
   double averageCodeLength() const { return expressions ? double(codeBytes) / expressions : 0.0; }
 };
 
@@ -48,11 +64,12 @@ bool encodeRig(const ir::Module &m, std::vector<EncodedExpression> &records,
 /// Serializes already ordered records (with non-empty plug names). Fails
 /// (after diagnosing) only when the result would exceed a format limit.
 bool serializeRig(const std::vector<EncodedExpression> &records, std::vector<uint8_t> &out,
-                  DiagnosticEngine &diag, RigFileStats *stats = nullptr);
+                  DiagnosticEngine &diag, RigFileStats *stats = nullptr,
+                  const RigFileOptions &options = {});
 
 /// encodeRig + serializeRig + a load of the result by the runtime verifier.
 /// On failure `out` is empty.
 bool writeRigFile(const ir::Module &m, std::vector<uint8_t> &out, DiagnosticEngine &diag,
-                  RigFileStats *stats = nullptr);
+                  RigFileStats *stats = nullptr, const RigFileOptions &options = {});
 
 } // namespace rigc::backend

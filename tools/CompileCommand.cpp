@@ -43,8 +43,16 @@ struct CompileOptions {
   bool list = false;
   std::string dotGraphs = "all";
   std::string depfile;
+  std::string plugNames = "keep";
+  std::string cppNamespace = "rig";
   PassFlags passes;
 };
+
+backend::RigFileOptions rigFileOptions(const CompileOptions &o) {
+  backend::RigFileOptions r;
+  r.plugNames = o.plugNames != "strip";
+  return r;
+}
 
 std::string formatFactor(double f) {
   char buf[32];
@@ -175,7 +183,7 @@ bool writeDepfile(const CompileOptions &o) {
 
 /// Bytecode size of the rig at one optimization level, for --stats.
 bool bytecodeStats(const ir::Module &lowered, int level, bool strictFp,
-                   backend::RigFileStats &stats) {
+                   const backend::RigFileOptions &fileOptions, backend::RigFileStats &stats) {
   ir::Module m = lowered;
   passes::PassOptions options;
   options.strictFp = strictFp;
@@ -188,7 +196,7 @@ bool bytecodeStats(const ir::Module &lowered, int level, bool strictFp,
   DiagnosticEngine diag(sm, quiet);
   diag.setWarningsEnabled(false);
   std::vector<uint8_t> bytes;
-  return pm.run(m, diag, quiet) && backend::writeRigFile(m, bytes, diag, &stats);
+  return pm.run(m, diag, quiet) && backend::writeRigFile(m, bytes, diag, &stats, fileOptions);
 }
 } // namespace
 
@@ -265,7 +273,7 @@ static int compileInputs(CompileOptions o) {
   } else if (o.emit == "bytecode") {
     std::vector<uint8_t> bytes;
     backend::RigFileStats st;
-    if (!backend::writeRigFile(module, bytes, diag, &st))
+    if (!backend::writeRigFile(module, bytes, diag, &st, rigFileOptions(o)))
       return 1;
     text.assign(bytes.begin(), bytes.end());
     if (o.stats) {
@@ -273,16 +281,29 @@ static int compileInputs(CompileOptions o) {
       std::fprintf(stderr, "  %-18s %12s %8s %10s\n", "level", "avg bytes", "max", "file");
       for (int level = 0; level <= 2; ++level) {
         backend::RigFileStats s;
-        if (bytecodeStats(lowered, level, o.passes.strictFp, s))
+        if (bytecodeStats(lowered, level, o.passes.strictFp, rigFileOptions(o), s))
           std::fprintf(stderr, "  -O%-16d %12.2f %8zu %10zu\n", level, s.averageCodeLength(),
                        s.maxCodeLength, s.fileBytes);
       }
       std::fprintf(stderr, "  %-18s %12.2f %8zu %10zu\n", "written", st.averageCodeLength(),
                    st.maxCodeLength, st.fileBytes);
+      // Where the written file's bytes go (the sections add up to the file).
+      std::fprintf(stderr, "file bytes (plug names %s): %zu, %.1f per expression\n",
+                   o.plugNames.c_str(), st.fileBytes,
+                   st.expressions ? double(st.fileBytes) / double(st.expressions) : 0.0);
+      const std::pair<const char *, size_t> sections[] = {
+          {"header", st.headerBytes},       {"plug table", st.plugTableBytes},
+          {"names", st.nameBytes},          {"records", st.recordBytes},
+          {"input plugs", st.inputBytes},   {"constant pool", st.constantBytes},
+          {"constant indices", st.constantIndexBytes}, {"code", st.codeBytes}};
+      for (const auto &[what, n] : sections)
+        std::fprintf(stderr, "  %-18s %12zu\n", what, n);
     }
   } else if (o.emit == "cpp") {
     std::ostringstream os;
-    if (!backend::emitCpp(module, os, diag, backend::CppOptions{}))
+    backend::CppOptions cppOptions;
+    cppOptions.namespaceName = o.cppNamespace;
+    if (!backend::emitCpp(module, os, diag, cppOptions))
       return 1;
     text = os.str();
   } else if (o.emit == "json") {
@@ -314,6 +335,9 @@ void addCompileCommand(CLI::App &app, int &exitCode) {
   cmd->add_option("--emit", opts->emit,
                   "What to write: bytecode (default), ir, ast, cpp, json, dot")
       ->check(CLI::IsMember({"bytecode", "ir", "ast", "cpp", "json", "dot"}));
+  cmd->add_option("--cpp-namespace", opts->cppNamespace,
+                  "Namespace of the --emit=cpp header (default rig), so several rigs can be "
+                  "compiled into one program");
   cmd->add_flag("--stats", opts->stats,
                 "Report instructions per expression and bytecode sizes at -O0, -O1, -O2, and "
                 "per-pass counters");
@@ -327,6 +351,10 @@ void addCompileCommand(CLI::App &app, int &exitCode) {
   cmd->add_option("--depfile", opts->depfile,
                   "After a successful compile, write FILE listing the inputs read, as "
                   "'OUTPUT: input1 input2' (Make/Ninja depfile syntax); needs -o");
+  cmd->add_option("--plug-names", opts->plugNames,
+                  "With bytecode: keep the plug names in the .rigb (default; for disasm and eval "
+                  "by name) or strip them, storing only their FNV-1a hashes")
+      ->check(CLI::IsMember({"keep", "strip"}));
   addPassFlags(*cmd, opts->passes, /*withOptLevels=*/true);
   cmd->callback([opts, &exitCode] { exitCode = runCompile(*opts); });
 }

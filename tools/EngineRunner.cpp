@@ -3,10 +3,25 @@
 
 #include "rigc/Program.h"
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 
 namespace rigc::tools {
+
+namespace {
+
+/// A plug's name, or "#<hash>" when the file was compiled with
+/// --plug-names=strip (as rigc disasm spells it).
+std::string displayName(const Program &program, uint32_t plug) {
+  if (program.hasPlugNames())
+    return std::string(program.plugName(plug));
+  char text[16];
+  std::snprintf(text, sizeof text, "#%08x", program.plugHash(plug));
+  return text;
+}
+
+} // namespace
 
 bool evaluateRigWithVm(const std::vector<uint8_t> &rigb, bool recursive,
                        const std::map<std::string, float> &inputs,
@@ -22,17 +37,26 @@ bool evaluateRigWithVm(const std::vector<uint8_t> &rigb, bool recursive,
   std::vector<float> channels(program.plugCount(), 0.0f);
   program.initializeChannels(channels);
   bool ok = true;
+  // Without names the file has only hashes: the inputs are matched by theirs.
+  std::map<uint32_t, float> byHash;
+  for (const auto &[name, value] : inputs)
+    byHash[format::fnv1a32(name)] = value;
   for (uint32_t plug = 0; plug < program.plugCount(); ++plug) {
     if (program.isOutput(plug))
       continue;
-    const std::string name(program.plugName(plug));
-    auto it = inputs.find(name);
-    if (it == inputs.end()) {
-      diag.error(SourceLoc{}, "no value for input plug '" + name + "'");
+    const float *value = nullptr;
+    if (program.hasPlugNames()) {
+      if (auto it = inputs.find(std::string(program.plugName(plug))); it != inputs.end())
+        value = &it->second;
+    } else if (auto it = byHash.find(program.plugHash(plug)); it != byHash.end()) {
+      value = &it->second;
+    }
+    if (!value) {
+      diag.error(SourceLoc{}, "no value for input plug '" + displayName(program, plug) + "'");
       ok = false;
       continue;
     }
-    channels[plug] = it->second;
+    channels[plug] = *value;
   }
   if (!ok)
     return false;
@@ -42,7 +66,7 @@ bool evaluateRigWithVm(const std::vector<uint8_t> &rigb, bool recursive,
     program.evaluateIterative(channels);
   for (uint32_t e = 0; e < program.expressionCount(); ++e) {
     const uint32_t plug = program.expression(e).outputPlug;
-    outputs[std::string(program.plugName(plug))] = channels[plug];
+    outputs[displayName(program, plug)] = channels[plug];
   }
   return true;
 }

@@ -1,7 +1,7 @@
 //===- Format.h - the .rigb layout and the node table, for reader and writer ===//
 //
 // What the compiler's writer (backend/RigFile.cpp) and the runtime's loader
-// (rigc/Program.h) must agree on: the file's magic, version and fixed sizes,
+// (rigc/Program.h) must agree on: the file's magic, version and layout,
 // the limits the verifier enforces, the per-byte node table generated from
 // rigc/Opcodes.def, the plug-name hash, and the check of one expression's
 // code. docs/bytecode.md describes every byte; this header is the same thing
@@ -16,21 +16,52 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rigc::format {
 
-// File layout (little-endian, every section 4-byte aligned; see docs/bytecode.md).
+// File layout, version 2 (docs/bytecode.md "File layout" has every byte).
+// Compact and sequential: nothing is aligned and nothing points anywhere, so
+// every section's position follows from the bytes before it, and everything
+// the loader can recompute (plug hashes when names are stored, code depths,
+// offsets, the file size) is left out.
+//
+//   header   u8[4] magic 'RIGB', u16 version (2), u8 endianness flag (1),
+//            u8 flags (bit 0: plug names stored; other bits 0),
+//            varint plug count P, varint expression count E
+//   plugs    P entries, sorted bytewise by name: with names, varint length L
+//            (1..1024) and L name bytes (the FNV-1a hash is computed); without,
+//            the u32 FNV-1a hash alone
+//   pool     varint K, f32[K]: every distinct constant of the rig once (by
+//            bits), the most used first, so most indices take one byte
+//   records  E of them, in dependency order: varint output plug,
+//            varint (I << 1 | has-init), varint C, varint L,
+//            f32 init (only when has-init; an absent init is +0.0),
+//            varint[I] input plugs, varint[C] pool indices of .c[0..C), u8[L] code
+//
+// A varint is unsigned LEB128 of a 32-bit value: 7 bits per byte, low group
+// first, the high bit set on every byte but the last; at most 5 bytes, never
+// overlong (no final 0x00 group after the first byte), never above 2^32-1.
+// Multi-byte fixed fields (u16, u32, f32) are little-endian.
 inline constexpr uint8_t kMagic[4] = {'R', 'I', 'G', 'B'};
-inline constexpr uint16_t kVersion = 1;
+inline constexpr uint16_t kVersion = 2;
 inline constexpr uint8_t kLittleEndian = 1;       ///< the only endianness flag accepted
-inline constexpr size_t kHeaderSize = 32;
-inline constexpr size_t kPlugEntrySize = 12;      ///< u32 hash, u32 name offset, u32 name length
-inline constexpr size_t kRecordHeaderSize = 16;   ///< see docs/bytecode.md "Expression record"
+inline constexpr size_t kHeaderSize = 8;          ///< the fixed part: magic, version, endianness, flags
+inline constexpr uint8_t kFlagPlugNames = 1;      ///< header flags bit 0: plug names are stored
+inline constexpr uint8_t kKnownFlags = kFlagPlugNames;
+inline constexpr size_t kMaxVarintBytes = 5;      ///< a 32-bit LEB128
+/// The fewest bytes a plug entry and an expression record can take, so a
+/// count can be checked against the bytes left before anything is sized.
+inline constexpr size_t kMinNamedPlugSize = 2;    ///< length varint + one name byte
+inline constexpr size_t kMinHashedPlugSize = 4;   ///< the u32 hash
+inline constexpr size_t kMinRecordSize = 5;       ///< four one-byte varints + one code byte
+/// Bit 0 of a record's second varint: an f32 init value follows the counts.
+inline constexpr uint32_t kRecordHasInit = 1;
 
 // Limits the verifier enforces (and the encoder respects).
 inline constexpr unsigned kMaxDepth = 64;          ///< recursion depth and value-stack depth
 inline constexpr unsigned kMaxLeafIndex = 256;     ///< constants / inputs per expression
-inline constexpr unsigned kMaxCodeLength = 65535;  ///< bytes of code per expression (u16)
+inline constexpr unsigned kMaxCodeLength = 65535;  ///< bytes of code per expression
 inline constexpr uint32_t kMaxPlugs = 1u << 20;
 inline constexpr uint32_t kMaxExpressions = 1u << 20;
 inline constexpr uint32_t kMaxNameLength = 1024;
@@ -75,7 +106,9 @@ constexpr std::array<NodeInfo, 256> buildNodeTable() {
 inline constexpr std::array<NodeInfo, 256> kNodeTable = detail::buildNodeTable();
 inline const NodeInfo &nodeInfo(uint8_t byte) { return kNodeTable[byte]; }
 
-/// FNV-1a, 32 bits: the stable "unique joint hash name" of a plug.
+/// FNV-1a, 32 bits: the stable "unique joint hash name" of a plug. Unique
+/// within a file (the writer refuses a collision, the loader a duplicate), so
+/// a file without names still finds its plugs by hash.
 constexpr uint32_t fnv1a32(std::string_view s) {
   uint32_t h = 2166136261u;
   for (char c : s) {
@@ -83,6 +116,25 @@ constexpr uint32_t fnv1a32(std::string_view s) {
     h *= 16777619u;
   }
   return h;
+}
+
+/// Bytes of `v` as a varint (1..5).
+constexpr size_t varintSize(uint32_t v) {
+  size_t n = 1;
+  while (v >= 0x80) {
+    v >>= 7;
+    ++n;
+  }
+  return n;
+}
+
+/// Appends `v` as a varint: the only spelling the loader accepts.
+inline void appendVarint(std::vector<uint8_t> &out, uint32_t v) {
+  while (v >= 0x80) {
+    out.push_back(uint8_t(v | 0x80));
+    v >>= 7;
+  }
+  out.push_back(uint8_t(v));
 }
 
 /// What checkCode measured.

@@ -2,10 +2,15 @@
 //
 // An engine loads a .rigb buffer once with Program::load. The loader verifies
 // everything a malicious or damaged file could get wrong (magic, version,
-// endianness, every count, length, offset and index, the plug hashes, each
-// expression's code via format::checkCode, both depth limits, dependency
-// order) and refuses a bad buffer with a LoadError and a message. After that
-// the evaluators run without any check.
+// endianness, flags, every varint, count, length and index, the plug names
+// and the uniqueness of their hashes, each expression's code via
+// format::checkCode, both depth limits, dependency order, duplicate outputs)
+// and refuses a bad buffer with a LoadError and a message. After that the
+// evaluators run without any check.
+//
+// A file may leave the plug names out (`rigc compile --plug-names=strip`):
+// then plugName() is empty, and findPlug(name) still works, by the name's
+// FNV-1a hash, which the compiler guarantees unique within a file.
 //
 // Evaluation works on a flat array of channels, one float per entry of the
 // plug table: each expression reads its input plugs from the array and writes
@@ -42,10 +47,10 @@ enum class LoadError : uint8_t {
   BadMagic,
   UnsupportedVersion,
   BadEndianness,
-  BadHeader,          ///< reserved fields, declared size or depths inconsistent
+  BadHeader,          ///< unknown flags, a bad header varint, bytes after the last record
   CountTooLarge,      ///< a count exceeds a limit or cannot fit in the buffer
-  BadPlug,            ///< name out of the pool, empty, too long, hash mismatch, duplicate
-  BadExpression,      ///< record fields out of range, bad plug index, padding
+  BadPlug,            ///< a name empty or too long, a bad length varint, a duplicate hash
+  BadExpression,      ///< a bad record varint, a plug index out of range, an init not canonical
   BadCode,            ///< not one well-formed tree of known nodes within the limits
   NotInDependencyOrder, ///< an expression reads a plug written by itself or a later one
   DuplicateOutput,    ///< two expressions write one plug
@@ -80,10 +85,16 @@ public:
   static LoadStatus load(std::span<const uint8_t> bytes, Program &out);
 
   uint32_t plugCount() const { return static_cast<uint32_t>(plugHashes_.size()); }
+  /// The plug's name; empty when the file was written without names.
   std::string_view plugName(uint32_t plug) const;
   uint32_t plugHash(uint32_t plug) const { return plugHashes_[plug]; }
-  /// The index of the plug called `name`, or kNoPlug.
+  /// True when the file stores plug names (the header's kFlagPlugNames).
+  bool hasPlugNames() const { return hasPlugNames_; }
+  /// The index of the plug called `name`, or kNoPlug. Without stored names
+  /// it matches the name's hash (unique within a file).
   uint32_t findPlug(std::string_view name) const;
+  /// The index of the plug whose FNV-1a 32 hash is `hash`, or kNoPlug.
+  uint32_t findPlugByHash(uint32_t hash) const;
   /// True when some expression writes `plug` (otherwise it is a rig input).
   bool isOutput(uint32_t plug) const { return plugWritten_[plug] != 0; }
 
@@ -105,6 +116,9 @@ public:
   float evaluateExpressionIterative(uint32_t index, std::span<const float> channels) const;
 
 private:
+  /// 'name', or "N (hash 0x...)" without names: for load messages.
+  std::string describePlug(uint32_t plug) const;
+
   struct Record {
     uint32_t outputPlug;
     float init;
@@ -118,9 +132,11 @@ private:
   std::vector<uint32_t> inputPlugs_;
   std::vector<float> constants_;
   std::vector<uint8_t> code_;
-  std::string names_;
+  std::string names_;                            ///< every name, concatenated (empty when stripped)
   std::vector<uint32_t> nameBegin_, nameLength_, plugHashes_;
+  std::vector<uint32_t> byHash_;                 ///< plug indices sorted by hash, for findPlugByHash
   std::vector<uint8_t> plugWritten_;
+  bool hasPlugNames_ = false;
   unsigned maxRecursionDepth_ = 0, maxStackDepth_ = 0;
 };
 

@@ -307,7 +307,7 @@ namespace {
 /// `copies` > 36 the rig is repeated (helper plugs renamed per copy,
 /// skeleton plugs shared) up to that many expressions.
 std::vector<uint8_t> seedRigFile(int level, backend::RigFileStats *stats = nullptr,
-                                 size_t copies = 0) {
+                                 size_t copies = 0, bool plugNames = true) {
   SourceManager sm;
   std::ostringstream diagText;
   DiagnosticEngine diag(sm, diagText);
@@ -347,8 +347,15 @@ std::vector<uint8_t> seedRigFile(int level, backend::RigFileStats *stats = nullp
   std::ostringstream dumps;
   EXPECT_TRUE(pm.run(m, diag, dumps)) << diagText.str();
   std::vector<uint8_t> out;
-  EXPECT_TRUE(backend::writeRigFile(m, out, diag, stats)) << diagText.str();
+  backend::RigFileOptions options;
+  options.plugNames = plugNames;
+  EXPECT_TRUE(backend::writeRigFile(m, out, diag, stats, options)) << diagText.str();
   return out;
+}
+
+size_t sectionSum(const backend::RigFileStats &s) {
+  return s.headerBytes + s.plugTableBytes + s.nameBytes + s.recordBytes + s.inputBytes +
+         s.constantBytes + s.constantIndexBytes + s.codeBytes;
 }
 } // namespace
 
@@ -391,27 +398,151 @@ TEST(Disassembler, RefusedFileGivesTheVerifierError) {
 }
 
 TEST(RigFile, SizesOfTheSeedRig) {
-  backend::RigFileStats o0, o1, o2;
+  backend::RigFileStats o0, o1, o2, stripped;
   std::vector<uint8_t> b0 = seedRigFile(0, &o0), b1 = seedRigFile(1, &o1), b2 = seedRigFile(2, &o2);
+  std::vector<uint8_t> s1 = seedRigFile(1, &stripped, 0, false);
   EXPECT_EQ(o1.fileBytes, b1.size());
-  EXPECT_EQ(b1.size() % 4, 0u);
+  EXPECT_EQ(stripped.fileBytes, s1.size());
+  for (const backend::RigFileStats *s : {&o0, &o1, &o2, &stripped})
+    EXPECT_EQ(sectionSum(*s), s->fileBytes);
   EXPECT_EQ(o0.expressions, o1.expressions);
   // Fusion and constant folding only shrink the code.
   EXPECT_LT(o1.codeBytes, o0.codeBytes);
   EXPECT_LE(o2.codeBytes, o1.codeBytes);
+  // 62 plugs and 36 expressions: header 8 + two one-byte counts. Every name is
+  // shorter than 128 bytes (a one-byte length) and every plug index below 128
+  // (a one-byte varint), so the plug table is one byte per plug kept, or 4
+  // (the hash) stripped, and each record 4 bytes of varints, 4 more when
+  // the init is not 0, one per input; the pool a one-byte size and 4 bytes
+  // per distinct constant, fewer than 128, so one index byte per constant.
+  Program p;
+  ASSERT_TRUE(Program::load(b1, p).ok());
+  size_t names = 0, inits = 0, inputs = 0;
+  std::set<uint32_t> distinct;
+  for (uint32_t i = 0; i < p.plugCount(); ++i)
+    names += p.plugName(i).size();
+  for (uint32_t e = 0; e < p.expressionCount(); ++e) {
+    inits += std::bit_cast<uint32_t>(p.expression(e).init) != 0;
+    inputs += p.expression(e).inputPlugs.size();
+    for (float c : p.expression(e).constants)
+      distinct.insert(std::bit_cast<uint32_t>(c));
+  }
+  const size_t pool = distinct.size();
+  ASSERT_LT(pool, 128u);
+  EXPECT_LT(pool, o1.constants); // the rig shares constants
+  EXPECT_EQ(p.plugCount(), 62u);
+  EXPECT_EQ(p.expressionCount(), 36u);
+  EXPECT_EQ(o1.headerBytes, 10u);
+  EXPECT_EQ(o1.plugTableBytes, 62u);
+  EXPECT_EQ(o1.nameBytes, names);
+  EXPECT_EQ(o1.recordBytes, 36u * 4 + 4 * inits);
+  EXPECT_EQ(o1.inputBytes, inputs);
+  EXPECT_EQ(o1.constantBytes, 1 + 4 * pool);
+  EXPECT_EQ(o1.constantIndexBytes, o1.constants);
+  EXPECT_EQ(b1.size(), 10 + 62 + names + 1 + 4 * pool + 36 * 4 + 4 * inits + inputs + o1.constants +
+                           o1.codeBytes);
+  EXPECT_EQ(stripped.plugTableBytes, 62u * 4);
+  EXPECT_EQ(stripped.nameBytes, 0u);
+  EXPECT_EQ(b1.size() - s1.size(), 62 + names - 62 * 4);
   std::printf("seed rig: %zu expressions, %zu plugs; code bytes avg/max -O0 %.2f/%zu, "
-              "-O1 %.2f/%zu, -O2 %.2f/%zu; file bytes %zu/%zu/%zu\n",
+              "-O1 %.2f/%zu, -O2 %.2f/%zu; file bytes %zu/%zu/%zu, -O1 stripped %zu\n",
               o1.expressions, o1.plugs, o0.averageCodeLength(), o0.maxCodeLength,
               o1.averageCodeLength(), o1.maxCodeLength, o2.averageCodeLength(), o2.maxCodeLength,
-              o0.fileBytes, o1.fileBytes, o2.fileBytes);
+              o0.fileBytes, o1.fileBytes, o2.fileBytes, stripped.fileBytes);
   // The talk's average character has 134 expressions.
-  backend::RigFileStats big;
+  backend::RigFileStats big, bigStripped;
   std::vector<uint8_t> b134 = seedRigFile(1, &big, 134);
+  std::vector<uint8_t> s134 = seedRigFile(1, &bigStripped, 134, false);
   EXPECT_EQ(big.expressions, 134u);
-  Program p;
   EXPECT_TRUE(Program::load(b134, p).ok());
-  std::printf("134-expression rig at -O1: %zu bytes, %zu plugs, code avg %.2f max %zu\n",
-              big.fileBytes, big.plugs, big.averageCodeLength(), big.maxCodeLength);
+  EXPECT_TRUE(Program::load(s134, p).ok());
+  // Issue 8's target: under 6 kB without names (the talk's average was 10 kB).
+  EXPECT_LT(s134.size(), 6000u);
+  std::printf("134-expression rig at -O1: %zu bytes (%zu stripped), %zu plugs, code avg %.2f max %zu\n",
+              big.fileBytes, bigStripped.fileBytes, big.plugs, big.averageCodeLength(),
+              big.maxCodeLength);
+}
+
+TEST(RigFile, TheRecordOfExampleA) {
+  // Expression A is the file's first record (nothing drives it). Its bytes by
+  // hand: output plug, (4 inputs << 1 | has-init) = 9, 5 constants, 13 code
+  // bytes, init -12 = 0xC1400000, the four input plugs, five pool indices,
+  // the slide's code: 4 + 4 + 4 + 5 + 13 = 30 bytes (version 1: 68).
+  std::vector<uint8_t> file = seedRigFile(1);
+  Program p;
+  ASSERT_TRUE(Program::load(file, p).ok());
+  size_t at = 10;
+  for (uint32_t i = 0; i < p.plugCount(); ++i)
+    at += 1 + p.plugName(i).size();
+  // The pool: a one-byte size (fewer than 128 constants), then float32s.
+  const size_t poolSize = file.at(at);
+  ASSERT_LT(poolSize, 128u);
+  const size_t pool = at + 1;
+  at = pool + 4 * poolSize;
+  auto plug = [&](const char *name) { return uint8_t(p.findPlug(name)); };
+  std::vector<uint8_t> expected = {plug("RightShoulderTop_AUTO.translateX"), 9, 5, 13,
+                                   0x00, 0x00, 0x40, 0xC1,
+                                   plug("RightShoulder.rotateY"), plug("RightShoulder.rotateZ"),
+                                   plug("RightArm.rotateY"), plug("RightArm.rotateZ")};
+  // The constants as the optimizer folded them (their values are the
+  // disassembler test's): each index byte names the pool entry holding the
+  // constant's float32 bits, little-endian.
+  ASSERT_EQ(p.expression(0).constants.size(), 5u);
+  EXPECT_FLOAT_EQ(p.expression(0).constants[0], 0.05f);
+  EXPECT_EQ(p.expression(0).constants[4], -12.0f);
+  ASSERT_LE(at + 30, file.size());
+  for (unsigned k = 0; k < 5; ++k) {
+    const uint8_t index = file[at + 12 + k];
+    ASSERT_LT(index, poolSize);
+    uint32_t bits = 0;
+    for (int b = 0; b < 4; ++b)
+      bits |= uint32_t(file[pool + 4 * index + b]) << (8 * b);
+    EXPECT_EQ(bits, std::bit_cast<uint32_t>(p.expression(0).constants[k])) << k;
+    expected.push_back(index);
+  }
+  for (uint8_t b : bytes({4, 35, 16, 4, 34, 17, 4, 33, 18, 4, 32, 19, 20}))
+    expected.push_back(b);
+  ASSERT_EQ(expected.size(), 30u);
+  EXPECT_EQ(std::vector<uint8_t>(file.begin() + at, file.begin() + at + 30), expected);
+}
+
+TEST(RigFile, ThePoolPutsTheMostUsedConstantFirst) {
+  // Three records over the constants 5 (used once), 7 (three times) and 9
+  // (twice): the pool is 7, 9, 5, so its size and floats are 1 + 12 bytes.
+  std::vector<EncodedExpression> records(3);
+  const std::vector<std::vector<float>> tables = {{5.0f, 7.0f}, {7.0f, 9.0f}, {9.0f, 7.0f}};
+  for (size_t k = 0; k < 3; ++k) {
+    records[k].outputPlug = "o" + std::to_string(k);
+    records[k].constants = tables[k];
+    records[k].code = bytes({0x00, 0x10, 0x11}); // add(.c[0], .c[1])
+  }
+  SourceManager sm;
+  std::ostringstream text;
+  DiagnosticEngine diag(sm, text);
+  std::vector<uint8_t> file;
+  backend::RigFileStats stats;
+  ASSERT_TRUE(backend::serializeRig(records, file, diag, &stats)) << text.str();
+  EXPECT_EQ(stats.constantBytes, 13u);
+  EXPECT_EQ(stats.constantIndexBytes, 6u);
+  // Header 10, plugs o0..o2 (1 + 2 each), then the pool.
+  const size_t pool = 10 + 3 * 3;
+  ASSERT_EQ(file.at(pool), 3);
+  auto entry = [&](unsigned k) {
+    uint32_t bits = 0;
+    for (int b = 0; b < 4; ++b)
+      bits |= uint32_t(file[pool + 1 + 4 * k + b]) << (8 * b);
+    return std::bit_cast<float>(bits);
+  };
+  EXPECT_EQ(entry(0), 7.0f);
+  EXPECT_EQ(entry(1), 9.0f);
+  EXPECT_EQ(entry(2), 5.0f);
+  Program p;
+  ASSERT_TRUE(Program::load(file, p).ok());
+  std::vector<float> ch(p.plugCount(), 0.0f);
+  p.evaluateRecursive(ch);
+  EXPECT_EQ(ch[p.findPlug("o0")], 12.0f);
+  EXPECT_EQ(ch[p.findPlug("o1")], 16.0f);
+  EXPECT_EQ(ch[p.findPlug("o2")], 16.0f);
 }
 
 TEST(Disassembler, SeedExampleCBranching) {

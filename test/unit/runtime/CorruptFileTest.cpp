@@ -1,12 +1,16 @@
 //===- CorruptFileTest.cpp - the verifier against damaged and hostile files ===//
 //
 // A valid file with chained expressions, a compare-and-select, a general
-// select and wide leaves is cut at every length and has every byte replaced
-// by every other value: each result is either refused with an error code and
-// a message, or loads and then evaluates on both VMs (under the sanitizer
-// build, without any invalid access). Targeted edits check that the right
-// error is reported for version, magic, endianness, huge counts, bad plug
-// hashes, bad opcodes and dependency order.
+// select and wide leaves, written with and without plug names, is cut at
+// every length and has every byte replaced by every other value: each result
+// is either refused with an error code and a message, or loads and then
+// evaluates on both VMs (under the sanitizer build, without any invalid
+// access). Small files spelled byte by byte here, following docs/bytecode.md,
+// check that the right error, with its message and byte offset, is reported
+// for version, magic, endianness, flags, huge counts, every kind of bad varint
+// (overlong, over 32 bits, truncated), names, duplicate hashes, the constant
+// pool, record fields, the init spelling, opcodes, dependency order and
+// duplicate outputs; the writer refuses two plugs with one hash.
 //
 //===----------------------------------------------------------------------===//
 #include "backend/RigFile.h"
@@ -14,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdio>
 #include <sstream>
 
 using namespace rigc;
@@ -48,12 +54,14 @@ Module sampleRig() {
   return m;
 }
 
-std::vector<uint8_t> sampleBytes() {
+std::vector<uint8_t> sampleBytes(bool names) {
   SourceManager sm;
   std::ostringstream text;
   DiagnosticEngine diag(sm, text);
   std::vector<uint8_t> out;
-  EXPECT_TRUE(backend::writeRigFile(sampleRig(), out, diag)) << text.str();
+  backend::RigFileOptions options;
+  options.plugNames = names;
+  EXPECT_TRUE(backend::writeRigFile(sampleRig(), out, diag, nullptr, options)) << text.str();
   return out;
 }
 
@@ -67,121 +75,446 @@ LoadStatus tryLoad(const std::vector<uint8_t> &bytes) {
   } else {
     EXPECT_FALSE(s.message.empty());
     EXPECT_EQ(p.plugCount(), 0u); // a refused load leaves an empty program
+    EXPECT_EQ(p.expressionCount(), 0u);
   }
   return s;
 }
 
-void put32(std::vector<uint8_t> &b, size_t at, uint32_t v) {
-  for (int i = 0; i < 4; ++i)
-    b[at + i] = uint8_t(v >> (8 * i));
+/// A varint decoder written from docs/bytecode.md, independent of the loader.
+uint32_t readVarint(const std::vector<uint8_t> &b, size_t &at) {
+  uint32_t v = 0;
+  for (unsigned shift = 0;; shift += 7) {
+    const uint8_t byte = b.at(at++);
+    v |= uint32_t(byte & 0x7F) << shift;
+    if (!(byte & 0x80))
+      return v;
+  }
 }
 
-/// Offset of expression `e`'s record (walking the layout of docs/bytecode.md).
-size_t recordOffset(const std::vector<uint8_t> &b, unsigned e) {
-  auto u32 = [&](size_t at) { return uint32_t(b[at] | b[at + 1] << 8 | b[at + 2] << 16 | b[at + 3] << 24); };
-  auto u16 = [&](size_t at) { return uint32_t(b[at] | b[at + 1] << 8); };
-  size_t at = format::kHeaderSize + u32(12) * format::kPlugEntrySize + ((u32(20) + 3) & ~3u);
-  for (unsigned k = 0; k < e; ++k)
-    at += format::kRecordHeaderSize + ((4 * (u16(at + 8) + u16(at + 10)) + u16(at + 12) + 3) & ~3u);
-  return at;
+/// Where things are in a valid file, walking the layout of docs/bytecode.md.
+struct Layout {
+  size_t plugTable = 0, pool = 0, poolValues = 0, records = 0;
+  uint32_t plugs = 0, expressions = 0, poolSize = 0;
+  struct Record {
+    size_t begin = 0, code = 0, end = 0;
+    uint32_t inputs = 0, constants = 0, codeLength = 0;
+    bool hasInit = false;
+  };
+  std::vector<Record> record;
+};
+
+Layout layoutOf(const std::vector<uint8_t> &b) {
+  Layout l;
+  size_t at = format::kHeaderSize;
+  l.plugs = readVarint(b, at);
+  l.expressions = readVarint(b, at);
+  l.plugTable = at;
+  const bool names = b[7] & format::kFlagPlugNames;
+  for (uint32_t i = 0; i < l.plugs; ++i)
+    at += names ? readVarint(b, at) : 4;
+  l.pool = at;
+  l.poolSize = readVarint(b, at);
+  l.poolValues = at;
+  at += 4 * l.poolSize;
+  l.records = at;
+  for (uint32_t e = 0; e < l.expressions; ++e) {
+    Layout::Record r;
+    r.begin = at;
+    readVarint(b, at); // output plug
+    const uint32_t inputsAndFlag = readVarint(b, at);
+    r.inputs = inputsAndFlag >> 1;
+    r.hasInit = inputsAndFlag & 1;
+    r.constants = readVarint(b, at);
+    r.codeLength = readVarint(b, at);
+    at += r.hasInit ? 4 : 0;
+    for (uint32_t k = 0; k < r.inputs + r.constants; ++k)
+      readVarint(b, at); // input plugs, then pool indices
+    r.code = at;
+    at += r.codeLength;
+    r.end = at;
+    l.record.push_back(r);
+  }
+  EXPECT_EQ(at, b.size()) << "the layout walk does not end at the end of the file";
+  return l;
+}
+
+using Bytes = std::vector<uint8_t>;
+
+Bytes cat(std::initializer_list<Bytes> parts) {
+  Bytes out;
+  for (const Bytes &p : parts)
+    out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
+
+Bytes header(uint8_t flags, uint16_t version = format::kVersion) {
+  return {'R', 'I', 'G', 'B', uint8_t(version), uint8_t(version >> 8), 1, flags};
+}
+
+Bytes le32(uint32_t v) { return {uint8_t(v), uint8_t(v >> 8), uint8_t(v >> 16), uint8_t(v >> 24)}; }
+Bytes f32(float v) { return le32(std::bit_cast<uint32_t>(v)); }
+Bytes varint(uint32_t v) {
+  Bytes out;
+  format::appendVarint(out, v);
+  return out;
+}
+Bytes named(const std::string &name) { return cat({varint(uint32_t(name.size())), Bytes(name.begin(), name.end())}); }
+
+/// A constant pool of one entry, 2.0: its size and the float, 5 bytes.
+Bytes poolOf2() { return cat({{1}, f32(2.0f)}); }
+
+/// a.x = .c[0] with .c[0] = pool[0] = 2: one named plug, one record, 25
+/// bytes by hand: header 8, P 1, E 1, plug 1 + 3, pool 1 + 4, record varints
+/// 4 (output 0, no inputs and no init, 1 constant, 1 code byte), the pool
+/// index 1, code 1.
+Bytes tinyNamed() {
+  return cat({header(format::kFlagPlugNames), {1, 1}, named("a.x"), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}});
+}
+/// The same without names: the plug is its 4-byte hash, again 25 bytes.
+Bytes tinyStripped() {
+  return cat({header(0), {1, 1}, le32(format::fnv1a32("a.x")), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}});
 }
 
 } // namespace
 
-TEST(CorruptFile, TheSampleIsValid) {
-  std::vector<uint8_t> bytes = sampleBytes();
-  ASSERT_FALSE(bytes.empty());
-  EXPECT_TRUE(tryLoad(bytes).ok());
-  EXPECT_EQ(bytes.size() % 4, 0u);
+TEST(CorruptFile, TheSamplesAreValid) {
+  for (bool names : {true, false}) {
+    Bytes bytes = sampleBytes(names);
+    ASSERT_FALSE(bytes.empty());
+    EXPECT_TRUE(tryLoad(bytes).ok());
+    const Layout l = layoutOf(bytes);
+    // In.c0..In.c17, A.tx, B.ty.
+    EXPECT_EQ(l.plugs, 20u);
+    EXPECT_EQ(l.expressions, 2u);
+    // Names: 10 of 5 bytes (In.c0..9), 8 of 6 (In.c10..17), two of 4, each
+    // with a one-byte length; or 20 hashes of 4 bytes.
+    EXPECT_EQ(l.pool - l.plugTable, names ? 20u + 10 * 5 + 8 * 6 + 2 * 4 : 20u * 4);
+    // 0.25 x 1..17, 25, 3 (= 0.25 x 12, shared) and -1: the pool holds 19.
+    EXPECT_EQ(l.poolSize, 19u);
+    EXPECT_EQ(l.records - l.pool, 1u + 19 * 4);
+    EXPECT_TRUE(l.record[0].hasInit);  // 1.0
+    EXPECT_FALSE(l.record[1].hasInit); // 0.0 is not stored
+    EXPECT_EQ(l.record[0].inputs, 18u);
+    EXPECT_EQ(l.record[1].inputs, 2u);
+  }
+}
+
+TEST(CorruptFile, TheTinyFilesLoad) {
+  for (const Bytes &b : {tinyNamed(), tinyStripped()}) {
+    ASSERT_EQ(b.size(), 25u);
+    Program p;
+    LoadStatus s = Program::load(b, p);
+    ASSERT_TRUE(s.ok()) << s.message;
+    EXPECT_EQ(p.plugCount(), 1u);
+    EXPECT_EQ(p.findPlug("a.x"), 0u);
+    EXPECT_EQ(p.findPlug("a.y"), Program::kNoPlug);
+    EXPECT_EQ(p.findPlugByHash(format::fnv1a32("a.x")), 0u);
+    EXPECT_EQ(p.plugHash(0), format::fnv1a32("a.x"));
+    EXPECT_EQ(p.plugName(0), p.hasPlugNames() ? "a.x" : "");
+    EXPECT_EQ(p.expression(0).recursionDepth, 1u);
+    EXPECT_EQ(p.expression(0).stackDepth, 1u);
+    std::vector<float> ch(1, 0.0f);
+    p.evaluateIterative(ch);
+    EXPECT_EQ(ch[0], 2.0f);
+  }
 }
 
 TEST(CorruptFile, EveryTruncationIsRefused) {
-  std::vector<uint8_t> bytes = sampleBytes();
-  for (size_t n = 0; n < bytes.size(); ++n) {
-    std::vector<uint8_t> cut(bytes.begin(), bytes.begin() + n);
-    LoadStatus s = tryLoad(cut);
-    EXPECT_FALSE(s.ok()) << "length " << n;
-    EXPECT_EQ(s.error, n < format::kHeaderSize ? LoadError::Truncated : s.error);
+  for (bool names : {true, false}) {
+    Bytes bytes = sampleBytes(names);
+    const Layout l = layoutOf(bytes);
+    // Cut before these, the counts (the pool size) cannot fit in what is left
+    // of the file: a count too large for the file, not a truncation, as the
+    // loader cannot tell the two apart.
+    const size_t countsFit =
+        l.plugTable + l.plugs * (names ? format::kMinNamedPlugSize : format::kMinHashedPlugSize) +
+        l.expressions * format::kMinRecordSize;
+    const size_t poolFits = l.poolValues + 4 * l.poolSize + l.expressions * format::kMinRecordSize;
+    for (size_t n = 0; n < bytes.size(); ++n) {
+      Bytes cut(bytes.begin(), bytes.begin() + n);
+      LoadStatus s = tryLoad(cut);
+      EXPECT_FALSE(s.ok()) << "length " << n;
+      if ((n >= l.plugTable && n < countsFit) || (n >= l.poolValues && n < poolFits))
+        EXPECT_EQ(s.error, LoadError::CountTooLarge) << "length " << n << ": " << s.message;
+      else
+        EXPECT_EQ(s.error, LoadError::Truncated) << "length " << n << ": " << s.message;
+    }
+    // A trailing byte is refused too.
+    bytes.push_back(0);
+    LoadStatus s = tryLoad(bytes);
+    EXPECT_EQ(s.error, LoadError::BadHeader);
+    EXPECT_NE(s.message.find("1 bytes follow the last expression"), std::string::npos) << s.message;
   }
-  // A trailing byte is refused too.
-  bytes.push_back(0);
-  EXPECT_FALSE(tryLoad(bytes).ok());
 }
 
 TEST(CorruptFile, EverySingleByteChangeIsRefusedOrHarmless) {
-  const std::vector<uint8_t> bytes = sampleBytes();
-  size_t refused = 0, total = 0;
-  for (size_t i = 0; i < bytes.size(); ++i) {
-    for (unsigned v = 0; v < 256; ++v) {
-      if (v == bytes[i])
-        continue;
-      std::vector<uint8_t> changed = bytes;
-      changed[i] = uint8_t(v);
-      refused += !tryLoad(changed).ok();
-      ++total;
+  for (bool names : {true, false}) {
+    const Bytes bytes = sampleBytes(names);
+    const Layout l = layoutOf(bytes);
+    size_t refused = 0, total = 0, refusedInHeaderAndRecordFields = 0, headerAndRecordFields = 0;
+    for (size_t i = 0; i < bytes.size(); ++i) {
+      // Record fields before the init/inputs: output plug and the three counts.
+      bool field = i < l.plugTable;
+      for (const Layout::Record &r : l.record)
+        field |= i >= r.begin && i < r.begin + 4;
+      for (unsigned v = 0; v < 256; ++v) {
+        if (v == bytes[i])
+          continue;
+        Bytes changed = bytes;
+        changed[i] = uint8_t(v);
+        const bool bad = !tryLoad(changed).ok();
+        refused += bad;
+        ++total;
+        if (field) {
+          refusedInHeaderAndRecordFields += bad;
+          ++headerAndRecordFields;
+        }
+      }
     }
+    std::printf("%s: %zu of %zu single-byte changes refused; %zu of %zu in the counts and "
+                "output plugs\n",
+                names ? "names" : "stripped", refused, total, refusedInHeaderAndRecordFields,
+                headerAndRecordFields);
+    // Constants, the init value, name bytes and hashes may take any bits, so
+    // only a part of all changes is refused ...
+    EXPECT_GT(refused, total / 4) << (names ? "names" : "stripped");
+    // ... but a change to a count or the output plug almost never is harmless:
+    // every count is pinned by the bytes that follow it (here all one-byte
+    // varints except the first record's), and two outputs are in range.
+    EXPECT_GT(refusedInHeaderAndRecordFields * 100, headerAndRecordFields * 95)
+        << refusedInHeaderAndRecordFields << " of " << headerAndRecordFields;
   }
-  // Constants and the init value may take any bits; almost everything else is checked.
-  EXPECT_GT(refused, total / 2);
 }
 
 TEST(CorruptFile, HeaderErrors) {
-  const std::vector<uint8_t> good = sampleBytes();
+  const Bytes good = sampleBytes(true);
   auto with = [&](size_t at, uint8_t v) {
-    std::vector<uint8_t> b = good;
+    Bytes b = good;
     b[at] = v;
     return tryLoad(b);
   };
   EXPECT_EQ(with(0, 'X').error, LoadError::BadMagic);
-  EXPECT_EQ(with(4, 2).error, LoadError::UnsupportedVersion);
-  EXPECT_NE(with(4, 2).message.find("version 2"), std::string::npos);
-  EXPECT_EQ(with(5, 1).error, LoadError::UnsupportedVersion); // version 257
+  LoadStatus v1 = with(4, 1);
+  EXPECT_EQ(v1.error, LoadError::UnsupportedVersion);
+  EXPECT_EQ(v1.message, "version 1 is not supported (this runtime reads version 2)");
+  EXPECT_EQ(with(4, 3).error, LoadError::UnsupportedVersion);
+  EXPECT_EQ(with(5, 1).error, LoadError::UnsupportedVersion); // version 258
   EXPECT_EQ(with(6, 0).error, LoadError::BadEndianness);
-  EXPECT_EQ(with(7, 1).error, LoadError::BadHeader);
-  EXPECT_EQ(with(24, 60).error, LoadError::BadHeader); // declared max depth
+  EXPECT_EQ(with(6, 2).error, LoadError::BadEndianness);
+  for (uint8_t flags : {uint8_t(2), uint8_t(3), uint8_t(0x80)}) {
+    LoadStatus s = with(7, flags);
+    EXPECT_EQ(s.error, LoadError::BadHeader) << int(flags);
+    EXPECT_NE(s.message.find("header flags " + std::to_string(flags)), std::string::npos);
+  }
+  // Fewer bytes than the fixed header.
+  LoadStatus s = tryLoad(Bytes(good.begin(), good.begin() + 7));
+  EXPECT_EQ(s.message, "the file has 7 bytes, fewer than the 8-byte header");
+  // A version-1 file (its 32-byte header) is refused by version, not misread.
+  Bytes v1File = cat({header(0, 1), Bytes(24, 0)});
+  EXPECT_EQ(tryLoad(v1File).error, LoadError::UnsupportedVersion);
+}
+
+TEST(CorruptFile, EmptyRig) {
+  // No plugs, no expressions: the 8-byte header, two zero counts and an
+  // empty constant pool (its size, 0).
+  Bytes empty = cat({header(format::kFlagPlugNames), {0, 0, 0}});
+  Program p;
+  EXPECT_TRUE(Program::load(empty, p).ok());
+  EXPECT_EQ(p.plugCount(), 0u);
+  EXPECT_EQ(p.expressionCount(), 0u);
+  LoadStatus s = tryLoad(cat({header(0), {0, 0}}));
+  EXPECT_EQ(s.error, LoadError::Truncated);
+  EXPECT_EQ(s.message, "the constant pool size runs past the end of the file (at byte 10)");
+  EXPECT_EQ(tryLoad(cat({header(0), {0}})).error, LoadError::Truncated);
+}
+
+TEST(CorruptFile, BadVarints) {
+  const Bytes plugEtc = cat({named("a.x"), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}});
+  auto withCounts = [&](Bytes counts) {
+    return tryLoad(cat({header(format::kFlagPlugNames), counts, plugEtc}));
+  };
+  EXPECT_TRUE(withCounts({1, 1}).ok());
+  // Overlong: 1 spelled in two bytes.
+  LoadStatus s = withCounts({0x81, 0x00, 1});
+  EXPECT_EQ(s.error, LoadError::BadHeader);
+  EXPECT_EQ(s.message, "the plug count is an overlong varint (a final 0x00 byte) (at byte 8)");
+  EXPECT_EQ(withCounts({1, 0x81, 0x80, 0x00}).error, LoadError::BadHeader);
+  // More than 32 bits: a fifth byte above 0x0F, or a sixth byte.
+  s = withCounts({0xFF, 0xFF, 0xFF, 0xFF, 0x1F, 1});
+  EXPECT_EQ(s.error, LoadError::BadHeader);
+  EXPECT_EQ(s.message, "the plug count is a varint of more than 32 bits (at byte 8)");
+  EXPECT_EQ(withCounts({0x81, 0x80, 0x80, 0x80, 0x80, 0x00, 1}).error, LoadError::BadHeader);
+  // 2^32 - 1 is a well-formed varint, and a count too large.
+  EXPECT_EQ(withCounts({0xFF, 0xFF, 0xFF, 0xFF, 0x0F, 1}).error, LoadError::CountTooLarge);
+  // Truncated inside a varint.
+  s = tryLoad(cat({header(format::kFlagPlugNames), {1, 0x80}}));
+  EXPECT_EQ(s.error, LoadError::Truncated);
+  EXPECT_EQ(s.message, "the expression count runs past the end of the file (at byte 9)");
+
+  // Inside a record: every varint field, then an input index.
+  const Bytes head = cat({header(format::kFlagPlugNames), {1, 1}, named("a.x"), poolOf2()});
+  s = tryLoad(cat({head, {0x80, 0x00, 0, 1, 1}, {0}, {0x10}}));
+  EXPECT_EQ(s.error, LoadError::BadExpression);
+  EXPECT_EQ(s.message, "expression 0: the output plug is an overlong varint (a final 0x00 byte) (at byte 19)");
+  s = tryLoad(cat({head, {0, 0x80, 0x80, 0x80, 0x80, 0x10, 1, 1}, {0}, {0x10}}));
+  EXPECT_EQ(s.error, LoadError::BadExpression);
+  EXPECT_NE(s.message.find("the input count is a varint of more than 32 bits"), std::string::npos);
+  s = tryLoad(cat({head, {0, 0, 0x81, 0x00, 1}, {0}, {0x10}}));
+  EXPECT_EQ(s.error, LoadError::BadExpression);
+  EXPECT_NE(s.message.find("the constant count is an overlong varint"), std::string::npos);
+  s = tryLoad(cat({head, {0, 0, 1, 0x81, 0x00}, {0}, {0x10}}));
+  EXPECT_NE(s.message.find("the code length is an overlong varint"), std::string::npos);
+  // One input .i[0] = plug 0 spelled overlong: a.x = .i[0] would read itself,
+  // but the varint is refused first.
+  s = tryLoad(cat({head, {0, 2, 0, 1, 0x80, 0x00, 0x20}}));
+  EXPECT_EQ(s.error, LoadError::BadExpression);
+  EXPECT_EQ(s.message, "expression 0: input .i[0] is an overlong varint (a final 0x00 byte) (at byte 23)");
+  s = tryLoad(cat({head, {0, 2, 0, 1, 0x80}}));
+  EXPECT_EQ(s.error, LoadError::Truncated);
 }
 
 TEST(CorruptFile, HugeCountsAreRefusedBeforeAllocating) {
-  const std::vector<uint8_t> good = sampleBytes();
-  for (size_t field : {12u, 16u, 20u}) { // plug count, expression count, name bytes
-    for (uint32_t v : {0xFFFFFFFFu, 1u << 20, 100000u}) {
-      std::vector<uint8_t> b = good;
-      put32(b, field, v);
-      LoadStatus s = tryLoad(b);
-      EXPECT_EQ(s.error, LoadError::CountTooLarge) << field << " " << v << ": " << s.message;
+  const Bytes rest = cat({named("a.x"), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}});
+  for (uint32_t plugs : {0xFFFFFFFFu, (1u << 20) + 1, 100000u, 7u})
+    for (uint32_t expressions : {1u, plugs}) {
+      LoadStatus s = tryLoad(cat({header(format::kFlagPlugNames), varint(plugs), varint(expressions), rest}));
+      EXPECT_EQ(s.error, LoadError::CountTooLarge) << plugs << " " << expressions << ": " << s.message;
     }
+  // 15 bytes follow the counts: not enough for 7 named plugs (2 bytes each
+  // at least) and one record (5): 7*2 + 5 = 19 > 15.
+  LoadStatus s = tryLoad(cat({header(format::kFlagPlugNames), {7, 1}, rest}));
+  EXPECT_EQ(s.message, "7 plugs and 1 expressions need at least 19 bytes, more than the 15 bytes "
+                       "after the header");
+  // Per record: inputs, constants and code length above their limits.
+  const Bytes head = cat({header(format::kFlagPlugNames), {1, 1}, named("a.x"), poolOf2()});
+  for (const Bytes &fields : {cat({{0}, varint(257 << 1), {1, 1}}), cat({{0, 0}, varint(257), {1}}),
+                              cat({{0, 0, 1}, varint(65536)})}) {
+    s = tryLoad(cat({head, fields, {0}, {0x10}}));
+    EXPECT_EQ(s.error, LoadError::CountTooLarge) << s.message;
   }
-  std::vector<uint8_t> b = good;
-  put32(b, 8, 0xFFFFFFFFu); // declared file size
-  EXPECT_EQ(tryLoad(b).error, LoadError::Truncated);
-  // A record claiming 65535 inputs.
-  b = good;
-  const size_t r = recordOffset(b, 0);
-  b[r + 8] = 0xFF;
-  b[r + 9] = 0xFF;
-  EXPECT_EQ(tryLoad(b).error, LoadError::CountTooLarge);
+  // Within the limits but longer than the file.
+  s = tryLoad(cat({head, {0, 0, 1}, varint(60000), {0}, {0x10}}));
+  EXPECT_EQ(s.error, LoadError::Truncated);
+  EXPECT_NE(s.message.find("run past the end of the file"), std::string::npos);
 }
 
-TEST(CorruptFile, PlugAndCodeErrors) {
-  const std::vector<uint8_t> good = sampleBytes();
-  std::vector<uint8_t> b = good;
-  b[format::kHeaderSize] ^= 1; // plug 0's hash
-  EXPECT_EQ(tryLoad(b).error, LoadError::BadPlug);
-  // Expression 0's first code byte becomes a reserved kind, then a stray wide tail.
-  const size_t r = recordOffset(good, 0);
-  const size_t code = r + format::kRecordHeaderSize + 4 * (good[r + 8] + good[r + 10]);
-  ASSERT_EQ(good[code], 0x32); // select(cmpgte(...)) as the seed's compare-and-select
-  for (uint8_t bad : {uint8_t(0xB0), uint8_t(0xF3), uint8_t(0xA1), uint8_t(0x0E), uint8_t(0x36)}) {
-    b = good;
-    b[code] = bad;
-    LoadStatus s = tryLoad(b);
-    EXPECT_EQ(s.error, LoadError::BadCode) << int(bad);
-    EXPECT_NE(s.message.find("expression 0: code byte 0"), std::string::npos) << s.message;
-  }
+TEST(CorruptFile, ConstantPoolErrors) {
+  const Bytes head = cat({header(format::kFlagPlugNames), {1, 1}, named("a.x")}); // 14 bytes
+  const Bytes record = cat({{0, 0, 1, 1}, {0}, {0x10}});
+  ASSERT_TRUE(tryLoad(cat({head, {1}, f32(2.0f), record})).ok());
+  LoadStatus s = tryLoad(cat({head, {0x81, 0x00}, f32(2.0f), record}));
+  EXPECT_EQ(s.error, LoadError::BadHeader);
+  EXPECT_EQ(s.message, "the constant pool size is an overlong varint (a final 0x00 byte) (at byte 14)");
+  // 10 bytes follow the pool size: 3 constants (12) and a record (5) cannot fit.
+  s = tryLoad(cat({head, {3}, f32(2.0f), record}));
+  EXPECT_EQ(s.error, LoadError::CountTooLarge);
+  EXPECT_EQ(s.message, "3 pool constants and 1 expressions need at least 17 bytes, more than the "
+                       "10 bytes left (at byte 14)");
+  EXPECT_EQ(tryLoad(cat({head, varint(0xFFFFFFFFu), f32(2.0f), record})).error,
+            LoadError::CountTooLarge);
+  // A pool index past the pool, and an overlong one.
+  s = tryLoad(cat({head, {1}, f32(2.0f), {0, 0, 1, 1}, {1}, {0x10}}));
+  EXPECT_EQ(s.error, LoadError::BadExpression);
+  EXPECT_EQ(s.message, "expression 0: constant .c[0] is pool entry 1, not below the pool size 1 (at byte 23)");
+  s = tryLoad(cat({head, {1}, f32(2.0f), {0, 0, 1, 2}, {0x80, 0x00}, {0x10}}));
+  EXPECT_EQ(s.error, LoadError::BadExpression);
+  EXPECT_EQ(s.message, "expression 0: constant .c[0] is an overlong varint (a final 0x00 byte) (at byte 23)");
+  // Two expressions share pool entry 0; one reads the pool's second entry
+  // twice; an empty pool with an expression without constants (b.x = a.x).
+  Program p;
+  Bytes shared = cat({header(format::kFlagPlugNames), {2, 2}, named("a.x"), named("b.x"), {2},
+                      f32(2.0f), f32(-3.5f), {0, 0, 1, 1}, {0}, {0x10}, {1, 0, 2, 3}, {1, 1},
+                      {0x00, 0x10, 0x11}});
+  s = Program::load(shared, p);
+  ASSERT_TRUE(s.ok()) << s.message;
+  EXPECT_EQ(p.expression(0).constants[0], 2.0f);
+  ASSERT_EQ(p.expression(1).constants.size(), 2u);
+  EXPECT_EQ(p.expression(1).constants[0], -3.5f);
+  EXPECT_EQ(p.expression(1).constants[1], -3.5f);
+  Bytes empty = cat({header(format::kFlagPlugNames), {2, 1}, named("a.x"), named("b.x"), {0},
+                     {1, 2, 0, 1}, {0}, {0x20}});
+  s = Program::load(empty, p);
+  ASSERT_TRUE(s.ok()) << s.message;
+  EXPECT_TRUE(p.expression(0).constants.empty());
+}
+
+TEST(CorruptFile, PlugErrors) {
+  auto withPlug = [](const Bytes &plug) {
+    return tryLoad(cat({header(format::kFlagPlugNames), {1, 1}, plug, poolOf2(), {0, 0, 1, 1}, {0}, {0x10}}));
+  };
+  LoadStatus s = withPlug(cat({{0}, Bytes(4, 'a')}));
+  EXPECT_EQ(s.error, LoadError::BadPlug);
+  EXPECT_EQ(s.message, "plug 0: name length 0 is not 1..1024 (at byte 10)");
+  s = withPlug(cat({varint(1025), Bytes(1025, 'a')}));
+  EXPECT_EQ(s.error, LoadError::BadPlug);
+  EXPECT_TRUE(withPlug(cat({varint(1024), Bytes(1024, 'a')})).ok());
+  s = withPlug(cat({{40}, Bytes(3, 'a')})); // the name runs through the record, then off the end
+  EXPECT_EQ(s.error, LoadError::Truncated);
+
+  // Two plugs of one name, with names; two of one hash, without.
+  s = tryLoad(cat({header(format::kFlagPlugNames), {2, 1}, named("a.x"), named("a.x"), poolOf2(),
+                   {0, 0, 1, 1}, {0}, {0x10}}));
+  EXPECT_EQ(s.error, LoadError::BadPlug);
+  EXPECT_EQ(s.message, "plug 'a.x' appears twice in the plug table (plugs 0 and 1)");
+  s = tryLoad(cat({header(0), {2, 1}, le32(0x1234), le32(0x1234), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}}));
+  EXPECT_EQ(s.error, LoadError::BadPlug);
+  EXPECT_EQ(s.message, "plugs 0 and 1 have the same hash 0x00001234");
+  // Two different names with one FNV-1a hash (0x202e972e), found by search.
+  ASSERT_EQ(format::fnv1a32("Joint139184.rotateX"), format::fnv1a32("Joint1088618.rotateX"));
+  s = tryLoad(cat({header(format::kFlagPlugNames), {2, 1}, named("Joint1088618.rotateX"),
+                   named("Joint139184.rotateX"), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}}));
+  EXPECT_EQ(s.error, LoadError::BadPlug);
+  EXPECT_EQ(s.message, "plugs 0 and 1 ('Joint1088618.rotateX', 'Joint139184.rotateX') have the "
+                       "same hash 0x202e972e");
+}
+
+TEST(CorruptFile, RecordErrors) {
+  const Bytes head = cat({header(format::kFlagPlugNames), {1, 1}, named("a.x"), poolOf2()});
   // Output plug out of range.
-  b = good;
-  put32(b, r, 1000);
-  EXPECT_EQ(tryLoad(b).error, LoadError::BadExpression);
+  LoadStatus s = tryLoad(cat({head, {1, 0, 1, 1}, {0}, {0x10}}));
+  EXPECT_EQ(s.error, LoadError::BadExpression);
+  EXPECT_EQ(s.message, "expression 0: output plug 1 is not below the plug count 1 (at byte 19)");
+  // Input plug out of range: a.x = .i[0] with .i[0] = plug 300.
+  s = tryLoad(cat({head, {0, 2, 0, 1}, varint(300), {0x20}}));
+  EXPECT_EQ(s.error, LoadError::BadExpression);
+  EXPECT_EQ(s.message, "expression 0: input .i[0] names plug 300, not below the plug count 1 (at byte 23)");
+  // An init value: stored when it is not +0.0, and refused when it is.
+  Program p;
+  ASSERT_TRUE(Program::load(cat({head, {0, 1, 1, 1}, f32(-0.0f), {0}, {0x10}}), p).ok());
+  EXPECT_EQ(std::bit_cast<uint32_t>(p.expression(0).init), 0x80000000u);
+  ASSERT_TRUE(Program::load(cat({head, {0, 1, 1, 1}, f32(7.5f), {0}, {0x10}}), p).ok());
+  EXPECT_EQ(p.expression(0).init, 7.5f);
+  s = tryLoad(cat({head, {0, 1, 1, 1}, f32(0.0f), {0}, {0x10}}));
+  EXPECT_EQ(s.error, LoadError::BadExpression);
+  EXPECT_NE(s.message.find("stores an init value of +0.0"), std::string::npos) << s.message;
+  // Code: empty, an index past the tables, a reserved byte.
+  s = tryLoad(cat({head, {0, 0, 1, 0}, {0}}));
+  EXPECT_EQ(s.error, LoadError::BadCode);
+  s = tryLoad(cat({head, {0, 0, 1, 1}, {0}, {0x11}}));
+  EXPECT_EQ(s.error, LoadError::BadCode);
+  EXPECT_NE(s.message.find("reads .c[1] but the expression has 1 constants"), std::string::npos);
+}
+
+TEST(CorruptFile, CodeErrors) {
+  for (bool names : {true, false}) {
+    const Bytes good = sampleBytes(names);
+    const Layout l = layoutOf(good);
+    const size_t code = l.record[0].code;
+    ASSERT_EQ(good[code], 0x32); // select(cmpgte(...)) as the seed's compare-and-select
+    for (uint8_t bad : {uint8_t(0xB0), uint8_t(0xF3), uint8_t(0xA1), uint8_t(0x0E), uint8_t(0x36)}) {
+      Bytes b = good;
+      b[code] = bad;
+      LoadStatus s = tryLoad(b);
+      EXPECT_EQ(s.error, LoadError::BadCode) << int(bad);
+      EXPECT_NE(s.message.find("expression 0: code byte 0"), std::string::npos) << s.message;
+      EXPECT_NE(s.message.find("(at byte " + std::to_string(code) + ")"), std::string::npos)
+          << s.message;
+    }
+    // Output plug out of range: expression 0's first field, a one-byte varint.
+    Bytes b = good;
+    b[l.record[0].begin] = 100;
+    EXPECT_EQ(tryLoad(b).error, LoadError::BadExpression);
+  }
 }
 
 TEST(CorruptFile, DependencyOrderAndDuplicateOutputs) {
@@ -191,20 +524,90 @@ TEST(CorruptFile, DependencyOrderAndDuplicateOutputs) {
   std::vector<backend::EncodedExpression> records;
   ASSERT_TRUE(backend::encodeRig(sampleRig(), records, diag)) << text.str();
   ASSERT_EQ(records.size(), 2u);
-  std::vector<uint8_t> b;
-  // Reader before writer.
-  std::vector<backend::EncodedExpression> swapped = {records[1], records[0]};
-  ASSERT_TRUE(backend::serializeRig(swapped, b, diag));
-  LoadStatus s = tryLoad(b);
-  EXPECT_EQ(s.error, LoadError::NotInDependencyOrder);
-  EXPECT_NE(s.message.find("'A.tx'"), std::string::npos) << s.message;
-  // Two writers of one plug.
-  std::vector<backend::EncodedExpression> twice = {records[0], records[0]};
-  ASSERT_TRUE(backend::serializeRig(twice, b, diag));
-  EXPECT_EQ(tryLoad(b).error, LoadError::DuplicateOutput);
-  // Reading its own output.
-  std::vector<backend::EncodedExpression> self = {records[1]};
-  self[0].outputPlug = "A.tx";
-  ASSERT_TRUE(backend::serializeRig(self, b, diag));
-  EXPECT_EQ(tryLoad(b).error, LoadError::NotInDependencyOrder);
+  for (bool names : {true, false}) {
+    backend::RigFileOptions options;
+    options.plugNames = names;
+    Bytes b;
+    // Reader before writer.
+    std::vector<backend::EncodedExpression> swapped = {records[1], records[0]};
+    ASSERT_TRUE(backend::serializeRig(swapped, b, diag, nullptr, options));
+    LoadStatus s = tryLoad(b);
+    EXPECT_EQ(s.error, LoadError::NotInDependencyOrder);
+    // A.tx is plug 0 (bytewise first); without names it is named by number and hash.
+    const std::string plug = names ? "'A.tx'" : "0 (hash 0x" + [] {
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "%08x", format::fnv1a32("A.tx"));
+      return std::string(buf);
+    }() + ")";
+    EXPECT_NE(s.message.find("reads plug " + plug + ", which expression 1 writes later"),
+              std::string::npos)
+        << s.message;
+    // Two writers of one plug.
+    std::vector<backend::EncodedExpression> twice = {records[0], records[0]};
+    ASSERT_TRUE(backend::serializeRig(twice, b, diag, nullptr, options));
+    s = tryLoad(b);
+    EXPECT_EQ(s.error, LoadError::DuplicateOutput);
+    EXPECT_NE(s.message.find("expression 1 writes plug " + plug + ", which expression 0 writes already"),
+              std::string::npos)
+        << s.message;
+    // Reading its own output.
+    std::vector<backend::EncodedExpression> self = {records[1]};
+    self[0].outputPlug = "A.tx";
+    ASSERT_TRUE(backend::serializeRig(self, b, diag, nullptr, options));
+    s = tryLoad(b);
+    EXPECT_EQ(s.error, LoadError::NotInDependencyOrder);
+    EXPECT_NE(s.message.find("(itself) writes"), std::string::npos) << s.message;
+  }
+}
+
+TEST(CorruptFile, StrippedAndNamedFilesAgree) {
+  const Bytes withNames = sampleBytes(true), without = sampleBytes(false);
+  Program a, b;
+  ASSERT_TRUE(Program::load(withNames, a).ok());
+  ASSERT_TRUE(Program::load(without, b).ok());
+  EXPECT_TRUE(a.hasPlugNames());
+  EXPECT_FALSE(b.hasPlugNames());
+  // The names take 106 bytes and their lengths 20; the hashes 80.
+  EXPECT_EQ(withNames.size() - without.size(), 106u + 20u - 80u);
+  ASSERT_EQ(a.plugCount(), b.plugCount());
+  for (uint32_t i = 0; i < a.plugCount(); ++i) {
+    EXPECT_EQ(a.plugHash(i), b.plugHash(i));
+    EXPECT_EQ(b.plugName(i), "");
+    const std::string name(a.plugName(i));
+    EXPECT_EQ(a.findPlug(name), i);
+    EXPECT_EQ(b.findPlug(name), i);
+    EXPECT_EQ(b.findPlugByHash(format::fnv1a32(name)), i);
+  }
+  EXPECT_EQ(a.findPlug("In.c99"), Program::kNoPlug);
+  EXPECT_EQ(b.findPlug("In.c99"), Program::kNoPlug);
+  std::vector<float> ca(a.plugCount()), cb(b.plugCount());
+  for (uint32_t i = 0; i < a.plugCount(); ++i)
+    ca[i] = cb[i] = 0.25f * float(i) - 1.0f;
+  a.evaluateRecursive(ca);
+  b.evaluateIterative(cb);
+  for (uint32_t i = 0; i < a.plugCount(); ++i)
+    EXPECT_EQ(std::bit_cast<uint32_t>(ca[i]), std::bit_cast<uint32_t>(cb[i])) << i;
+}
+
+TEST(CorruptFile, TheWriterRefusesAHashCollision) {
+  Module m;
+  Function &f = m.functions.emplace_back();
+  f.name = "collide";
+  f.inputs = {{"Joint139184.rotateX"}, {"Joint1088618.rotateX"}};
+  FunctionBuilder b(f);
+  f.outputs.push_back({"Out.tx", 0.0f, b.op(Op::Add, {b.input(0), b.input(1)})});
+  for (bool names : {true, false}) {
+    SourceManager sm;
+    std::ostringstream text;
+    DiagnosticEngine diag(sm, text);
+    backend::RigFileOptions options;
+    options.plugNames = names;
+    Bytes out;
+    EXPECT_FALSE(backend::writeRigFile(m, out, diag, nullptr, options));
+    EXPECT_TRUE(out.empty());
+    EXPECT_NE(text.str().find("plugs 'Joint1088618.rotateX' and 'Joint139184.rotateX' have the "
+                              "same FNV-1a hash 0x202e972e"),
+              std::string::npos)
+        << text.str();
+  }
 }

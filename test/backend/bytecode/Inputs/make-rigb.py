@@ -1,19 +1,26 @@
-"""Writes a one-plug, one-expression .rigb by hand, following docs/bytecode.md:
-plug "a.x", expression a.x = <code byte> with one constant 2.0. Usage: make-rigb.py OUT CODEBYTE"""
+"""Writes a one-plug, one-expression .rigb (format version 2) by hand, following docs/bytecode.md:
+plug "a.x", expression a.x = <code byte> with one constant 2.0. Usage: make-rigb.py OUT CODEBYTE
+
+    offset
+     0  header  'RIGB', u16 version 2, u8 endianness 1, u8 flags 1 (names)   8 bytes
+     8  counts  varint P = 1, varint E = 1                                    2
+    10  plug 0  varint length 3, "a.x"                                        4
+    14  pool    varint size 1, f32 2.0                                        5
+    19  expr 0  varints output 0, (inputs 0 << 1 | no init) 0, constants 1,
+                code length 1                                                 4
+    23          pool index of .c[0]: 0                                        1
+    24          the code byte                                                 1
+                                                                             25 bytes
+"""
 import struct
 import sys
 
-def fnv1a32(data):
-    h = 2166136261
-    for b in data:
-        h = ((h ^ b) * 16777619) & 0xFFFFFFFF
-    return h
-
 out, code = sys.argv[1], int(sys.argv[2], 0)
 name = b"a.x"
-plugs = struct.pack("<III", fnv1a32(name), 0, len(name))
-pool = name + bytes((-len(name)) % 4)
-record = struct.pack("<IfHHHBB", 0, 0.0, 0, 1, 1, 1, 1) + struct.pack("<f", 2.0) + bytes([code]) + bytes(3)
-size = 32 + len(plugs) + len(pool) + len(record)
-header = b"RIGB" + struct.pack("<HBBIIIIHHI", 1, 1, 0, size, 1, 1, len(name), 1, 1, 0)
-open(out, "wb").write(header + plugs + pool + record)
+header = b"RIGB" + struct.pack("<HBB", 2, 1, 1) + bytes([1, 1])
+plugs = bytes([len(name)]) + name
+pool = bytes([1]) + struct.pack("<f", 2.0)
+record = bytes([0, 0, 1, 1, 0, code])
+data = header + plugs + pool + record
+assert len(data) == 25
+open(out, "wb").write(data)
