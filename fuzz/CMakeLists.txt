@@ -22,6 +22,12 @@ endif()
 
 set(RIGC_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all
     -fno-omit-frame-pointer)
+# utils/fuzz_coverage.sh: the same targets with clang's source-based coverage,
+# to replay the corpora and report the lines they reach.
+option(RIGC_FUZZ_COVERAGE "Instrument the fuzz targets for llvm-cov" OFF)
+if(RIGC_FUZZ_COVERAGE)
+  list(APPEND RIGC_FUZZ_SANITIZERS -fprofile-instr-generate -fcoverage-mapping)
+endif()
 foreach(lib rigc_support rigc_ir rigc_frontend rigc_passes rigc_backend rigc_runtime)
   if(TARGET ${lib})
     get_target_property(kind ${lib} TYPE)
@@ -31,14 +37,16 @@ foreach(lib rigc_support rigc_ir rigc_frontend rigc_passes rigc_backend rigc_run
   endif()
 endforeach()
 if(TARGET rigc)
-  target_link_options(rigc PRIVATE -fsanitize=address,undefined)
+  target_link_options(rigc PRIVATE -fsanitize=address,undefined
+                      $<$<BOOL:${RIGC_FUZZ_COVERAGE}>:-fprofile-instr-generate>)
 endif()
 
 # rigc_add_fuzzer(<name> <libraries...>): fuzz/<name>.cpp -> executable <name>.
 function(rigc_add_fuzzer name)
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${RIGC_FUZZ_SANITIZERS})
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined
+                      $<$<BOOL:${RIGC_FUZZ_COVERAGE}>:-fprofile-instr-generate>)
   target_link_libraries(${name} PRIVATE ${ARGN})
 endfunction()
 

@@ -4,7 +4,9 @@
 set -euo pipefail
 packages=(cmake ninja-build g++ clang libcli11-dev nlohmann-json3-dev libtinyxml2-dev graphviz
           googletest libgtest-dev libbenchmark-dev llvm-14-tools python3
-          libclang-rt-14-dev)  # the libFuzzer and sanitizer runtimes (utils/fuzz.sh)
+          libclang-rt-14-dev  # the libFuzzer and sanitizer runtimes (utils/fuzz.sh)
+          libmuparser-dev libluajit-5.1-dev liblua5.4-dev  # peer engines in bench/ (optional there)
+          gnuplot-nox)  # the chart in docs/performance.md (utils/plot_performance.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -10,6 +10,26 @@
 // does not depend on the pose (bind locals, bind models and their inverses,
 // which animated joints need channels) is computed here, once.
 //
+// The job does only the work its outputs depend on, and gives the same bits
+// as the straightforward version (every skipped computation's result was
+// unused, every kept one is the same operations in the same order; checked
+// on bench/JobBench.cpp's character and examples/female-retarget):
+//   * each joint's joint-orient matrix is built at load (OrientMatrix), not
+//     from six sin/cos in every compose and decompose;
+//   * decomposeLocal produces only the channels the rig reads (all nine for a
+//     joint it also drives): no asin/atan2 for an angle nobody reads, no
+//     rotation at all for a joint whose rotation is not read;
+//   * the animation model of a joint that is not animated is composed only if
+//     an animated descendant needs it, and the inverse of a parent's
+//     animation model is computed once, not once per animated child;
+//   * an animated joint's local is computed once and reused by step 3
+//     (parked in its renderModel slot in between);
+//   * a helper whose rig-driven channels are all translations takes the
+//     bind local's rotation and scale rows (exactly what composeLocal would
+//     recompute from the bind channels) and only the new translation row;
+//   * the rig runs as a FastProgram (rigc/FastProgram.h) on a frame whose
+//     first plugCount floats are the channel array.
+//
 //===----------------------------------------------------------------------===//
 #include "rigc/Character.h"
 
@@ -50,6 +70,30 @@ Mat4 toEngineUnits(Mat4 m, float mayaUnitsPerEngineUnit) {
   return m;
 }
 
+/// multiply(local, parent) into `out`, where `local` is `rotationRows` with
+/// its translation row replaced by (t[0], t[1], t[2], rotationRows[15]): the
+/// same sums in the same order as multiply (so the same bits), but the
+/// translated local is never stored. Storing it takes three 4-byte stores
+/// that the multiply's 16-byte row load cannot forward from, a stall that
+/// cost more than the whole multiply.
+inline void multiplyTranslated(const Mat4 &rotationRows, const float t[3], const Mat4 &parent,
+                               Mat4 &out) {
+  const Mat4 &a = rotationRows, &b = parent;
+  Mat4 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j)
+      r[i * 4 + j] = a[i * 4 + 0] * b[0 * 4 + j] + a[i * 4 + 1] * b[1 * 4 + j] +
+                     a[i * 4 + 2] * b[2 * 4 + j] + a[i * 4 + 3] * b[3 * 4 + j];
+  for (int j = 0; j < 4; ++j)
+    r[12 + j] = t[0] * b[0 * 4 + j] + t[1] * b[1 * 4 + j] + t[2] * b[2 * 4 + j] + a[15] * b[3 * 4 + j];
+  out = r;
+}
+
+/// Channel k (translateX .. scaleZ) of `c`.
+inline float channelValue(const JointChannels &c, int k) {
+  return k < 3 ? c.translate[k] : k < 6 ? c.rotate[k - 3] : c.scale[k - 6];
+}
+
 } // namespace
 
 std::string_view Character::jointName(uint32_t j) const {
@@ -64,7 +108,9 @@ uint32_t Character::findJoint(std::string_view name) const {
 }
 
 size_t Character::scratchFloats() const {
-  return size_t(program_.plugCount()) + size_t(jointCount()) * (9 + 16);
+  // The rig's frame (the channel array, constants, temporaries), then per
+  // joint 9 channels, an animation model and its inverse.
+  return size_t(fast_.frameSize()) + size_t(jointCount()) * (9 + 16 + 16);
 }
 
 CharacterLoadStatus Character::load(std::span<const uint8_t> bytes, Character &out) {
@@ -119,6 +165,7 @@ CharacterLoadStatus Character::load(std::span<const uint8_t> bytes, Character &o
       return fail("the embedded rig program is refused: " + std::string(loadErrorName(s.error)) +
                   ": " + s.message);
   }
+  c.fast_ = FastProgram(c.program_);
   c.mayaUnitsPerEngineUnit_ = units;
   c.names_.assign(reinterpret_cast<const char *>(bytes.data()) + namesOffset, namesSize);
   c.joints_.resize(jointCount);
@@ -206,23 +253,48 @@ CharacterLoadStatus Character::load(std::span<const uint8_t> bytes, Character &o
   c.bindLocal_.resize(jointCount);
   c.bindModel_.resize(jointCount);
   c.inverseBindModel_.resize(jointCount);
-  c.needsChannels_.assign(jointCount, 0);
-  c.driven_.assign(jointCount, 0);
+  c.orient_.resize(jointCount);
+  c.job_.assign(jointCount, JobJoint{});
   for (uint32_t j = 0; j < jointCount; ++j) {
     const CharacterJoint &joint = c.joints_[j];
+    c.orient_[j] = orientMatrix(joint.jointOrient);
     c.bindLocal_[j] =
-        toEngineUnits(composeLocal(joint.bind, joint.jointOrient, joint.rotateOrder), units);
+        toEngineUnits(composeLocal(joint.bind, c.orient_[j], joint.rotateOrder), units);
     c.bindModel_[j] = joint.parent == kNoIndex ? c.bindLocal_[j]
                                                 : multiply(c.bindLocal_[j], c.bindModel_[joint.parent]);
     c.inverseBindModel_[j] = inverseAffine(c.bindModel_[j]);
-    bool reads = false, driven = false;
-    for (uint32_t plug : joint.channelPlug) {
-      if (plug == Program::kNoPlug)
-        continue;
-      (c.program_.isOutput(plug) ? driven : reads) = true;
+    JobJoint &job = c.job_[j];
+    for (int ch = 0; ch < 9; ++ch) {
+      const uint32_t plug = joint.channelPlug[ch];
+      if (plug != Program::kNoPlug)
+        (c.program_.isOutput(plug) ? job.writeMask : job.readMask) |= uint16_t(1u << ch);
     }
-    c.driven_[j] = driven;
-    c.needsChannels_[j] = joint.animatedIndex != kNoIndex && (reads || driven);
+    const bool animated = joint.animatedIndex != kNoIndex, driven = job.writeMask != 0;
+    if (!driven)
+      job.localFrom = animated ? LocalFrom::AnimatedLocal : LocalFrom::Bind;
+    else if (!animated && (job.writeMask & ~0x7u) == 0)
+      job.localFrom = LocalFrom::DrivenTranslate;
+    else
+      job.localFrom = LocalFrom::DrivenCompose;
+    // A driven animated joint is composed from all nine channels (the
+    // unwritten ones from its animated local); an undriven one only needs
+    // the channels the rig reads.
+    if (animated)
+      job.decomposeMask = driven ? uint16_t(kAllChannels) : job.readMask;
+    job.needsLocal = animated && (job.decomposeMask != 0 || !driven);
+  }
+  // Which animation models (and their inverses) anything uses: children come
+  // after parents, so one backwards sweep propagates the needs up the tree.
+  for (uint32_t j = jointCount; j-- > 0;) {
+    const CharacterJoint &joint = c.joints_[j];
+    if (joint.parent == kNoIndex)
+      continue;
+    JobJoint &parent = c.job_[joint.parent];
+    const bool parentAnimated = c.joints_[joint.parent].animatedIndex != kNoIndex;
+    if (c.job_[j].needsLocal)
+      parent.needsInverse = true;
+    if (!parentAnimated && (c.job_[j].needsLocal || c.job_[j].needsAnimModel))
+      parent.needsAnimModel = true;
   }
   out = std::move(c);
   return CharacterLoadStatus{true, {}};
@@ -235,64 +307,113 @@ bool Character::evaluate(std::span<const Mat4> animPose, std::span<Mat4> renderM
   if (animPose.size() < animatedCount() || renderModel.size() < n ||
       (!skinning.empty() && skinning.size() < n) || scratch.size() < scratchFloats())
     return false;
-  std::span<float> channels = scratch.first(program_.plugCount());
-  float *jointChannels = scratch.data() + program_.plugCount();
+  std::span<float> frame = scratch.first(fast_.frameSize());
+  std::span<float> channels = frame.first(program_.plugCount());
+  float *jointChannels = scratch.data() + fast_.frameSize();
   Mat4 *animModel = reinterpret_cast<Mat4 *>(jointChannels + size_t(n) * 9);
+  Mat4 *inverseAnimModel = animModel + n;
   static_assert(sizeof(Mat4) == 16 * sizeof(float) && alignof(Mat4) == alignof(float));
-
-  auto animatedLocal = [&](uint32_t j) {
-    const CharacterJoint &joint = joints_[j];
-    const Mat4 &model = animPose[joint.animatedIndex];
-    return joint.parent == kNoIndex ? model : multiply(model, inverseAffine(animModel[joint.parent]));
+  auto animationModel = [&](uint32_t j) -> const Mat4 & {
+    const uint32_t k = joints_[j].animatedIndex;
+    return k != kNoIndex ? animPose[k] : animModel[j];
   };
 
-  // 1. Into Maya space: animation models parent-first, then channels, lazily.
+  // 1. Into Maya space, parent-first: the animation models something uses
+  // (an animated joint's is its pose matrix), the inverses its animated
+  // children need, each animated joint's local (kept in renderModel[j] until
+  // step 3 replaces it by the render model) and the channels it gives.
   for (uint32_t j = 0; j < n; ++j) {
     const CharacterJoint &joint = joints_[j];
-    if (joint.animatedIndex != kNoIndex)
-      animModel[j] = animPose[joint.animatedIndex];
-    else
-      animModel[j] = joint.parent == kNoIndex ? bindLocal_[j] : multiply(bindLocal_[j], animModel[joint.parent]);
+    const JobJoint &job = job_[j];
+    if (job.needsAnimModel)
+      animModel[j] = joint.parent == kNoIndex ? bindLocal_[j]
+                                              : multiply(bindLocal_[j], animationModel(joint.parent));
+    if (job.needsInverse)
+      inverseAnimModel[j] = inverseAffine(animationModel(j));
+    // Most helpers: nothing read, nothing to decompose or keep.
+    if (!job.readMask && !job.needsLocal && job.localFrom != LocalFrom::DrivenCompose)
+      continue;
     JointChannels ch = joint.bind;
-    if (needsChannels_[j])
-      ch = decomposeLocal(toMayaUnits(animatedLocal(j), mayaUnitsPerEngineUnit_), joint.jointOrient,
-                          joint.rotateOrder);
-    float *out = jointChannels + size_t(j) * 9;
-    for (int k = 0; k < 3; ++k) {
-      out[k] = ch.translate[k];
-      out[3 + k] = ch.rotate[k];
-      out[6 + k] = ch.scale[k];
+    if (job.needsLocal) {
+      const Mat4 &model = animPose[joint.animatedIndex];
+      const Mat4 local =
+          joint.parent == kNoIndex ? model : multiply(model, inverseAnimModel[joint.parent]);
+      if (job.localFrom == LocalFrom::AnimatedLocal)
+        renderModel[j] = local;
+      if (job.decomposeMask)
+        decomposeLocal(toMayaUnits(local, mayaUnitsPerEngineUnit_), orient_[j], joint.rotateOrder,
+                       job.decomposeMask, ch);
     }
-    for (int k = 0; k < 9; ++k)
-      if (joint.channelPlug[k] != Program::kNoPlug)
-        channels[joint.channelPlug[k]] = out[k];
+    // Only the channels the rig reads go into the channel array (outputs are
+    // set from their init values below); a composed joint keeps all nine.
+    // Channel by channel, not through a copied float[9]: decomposeLocal has
+    // just stored them one by one, and a wider reload could not be forwarded
+    // from those stores (a stall as long as the decomposition's arithmetic).
+    for (unsigned mask = job.readMask; mask; mask &= mask - 1) {
+      const int k = std::countr_zero(mask);
+      channels[joint.channelPlug[k]] = channelValue(ch, k);
+    }
+    if (job.localFrom == LocalFrom::DrivenCompose)
+      for (int k = 0; k < 9; ++k)
+        jointChannels[size_t(j) * 9 + k] = channelValue(ch, k);
   }
 
-  // 2. The rig: outputs start at their init values, then every expression in order.
-  program_.initializeChannels(channels);
-  program_.evaluateRecursive(channels);
+  // 2. The rig: outputs start at their init values, then every expression in
+  // order. The frame is initialized every job (constants included), since the
+  // caller may reuse scratch for another character between jobs.
+  fast_.initializeFrame(frame);
+  fast_.evaluate(frame);
 
   // 3. Out of Maya space, parent-first.
+  const float units = mayaUnitsPerEngineUnit_;
   for (uint32_t j = 0; j < n; ++j) {
     const CharacterJoint &joint = joints_[j];
+    const JobJoint &job = job_[j];
     Mat4 local;
-    if (driven_[j]) {
+    switch (job.localFrom) {
+    case LocalFrom::Bind:
+      local = bindLocal_[j];
+      break;
+    case LocalFrom::AnimatedLocal:
+      local = renderModel[j];
+      break;
+    case LocalFrom::DrivenTranslate: {
+      // composeLocal writes the translate channels into 12..14 and
+      // toEngineUnits divides them; the unwritten ones are the bind
+      // translation, already divided in bindLocal_.
+      const Mat4 &bind = bindLocal_[j];
+      float t[3] = {bind[12], bind[13], bind[14]};
+      for (unsigned mask = job.writeMask; mask; mask &= mask - 1) {
+        const int k = std::countr_zero(mask);
+        t[k] = channels[joint.channelPlug[k]] / units;
+      }
+      if (joint.parent != kNoIndex) {
+        multiplyTranslated(bind, t, renderModel[joint.parent], renderModel[j]);
+        if (!skinning.empty())
+          skinning[j] = multiply(renderModel[j], inverseBindModel_[j]);
+        continue;
+      }
+      local = bind;
+      local[12] = t[0];
+      local[13] = t[1];
+      local[14] = t[2];
+      break;
+    }
+    case LocalFrom::DrivenCompose: {
       float *mine = jointChannels + size_t(j) * 9;
-      for (int k = 0; k < 9; ++k)
-        if (joint.channelPlug[k] != Program::kNoPlug && program_.isOutput(joint.channelPlug[k]))
-          mine[k] = channels[joint.channelPlug[k]];
+      for (unsigned mask = job.writeMask; mask; mask &= mask - 1) {
+        const int k = std::countr_zero(mask);
+        mine[k] = channels[joint.channelPlug[k]];
+      }
       JointChannels ch;
       for (int k = 0; k < 3; ++k) {
         ch.translate[k] = mine[k];
         ch.rotate[k] = mine[3 + k];
         ch.scale[k] = mine[6 + k];
       }
-      local = toEngineUnits(composeLocal(ch, joint.jointOrient, joint.rotateOrder),
-                            mayaUnitsPerEngineUnit_);
-    } else if (joint.animatedIndex != kNoIndex) {
-      local = animatedLocal(j);
-    } else {
-      local = bindLocal_[j];
+      local = toEngineUnits(composeLocal(ch, orient_[j], joint.rotateOrder), units);
+      break;
+    }
     }
     renderModel[j] = joint.parent == kNoIndex ? local : multiply(local, renderModel[joint.parent]);
     if (!skinning.empty())

@@ -31,17 +31,13 @@ Mat3 mul3(const Mat3 &a, const Mat3 &b) {
   return r;
 }
 
-/// The three axes in the order they are applied.
-std::array<int, 3> axesOf(RotateOrder order) {
-  switch (order) {
-  case RotateOrder::XYZ: return {0, 1, 2};
-  case RotateOrder::YZX: return {1, 2, 0};
-  case RotateOrder::ZXY: return {2, 0, 1};
-  case RotateOrder::XZY: return {0, 2, 1};
-  case RotateOrder::YXZ: return {1, 0, 2};
-  case RotateOrder::ZYX: return {2, 1, 0};
-  }
-  return {0, 1, 2};
+/// The three axes in the order they are applied: a table, not a switch, since
+/// every compose and decompose asks (indexed by Maya's rotateOrder value,
+/// which the loaders check is 0..5).
+constexpr std::array<int, 3> kAxesOf[6] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1},
+                                           {0, 2, 1}, {1, 0, 2}, {2, 1, 0}};
+inline const std::array<int, 3> &axesOf(RotateOrder order) {
+  return kAxesOf[static_cast<unsigned>(order) < 6 ? static_cast<unsigned>(order) : 0];
 }
 
 Mat3 rotation3(const double radians[3], RotateOrder order) {
@@ -49,42 +45,6 @@ Mat3 rotation3(const double radians[3], RotateOrder order) {
   Mat3 r = axisRotation(axes[0], radians[axes[0]]);
   r = mul3(r, axisRotation(axes[1], radians[axes[1]]));
   return mul3(r, axisRotation(axes[2], radians[axes[2]]));
-}
-
-/// Euler angles (radians, indexed by axis) of a pure rotation in `order`.
-///
-/// The matrix is relabelled so that the first applied axis becomes X, the
-/// second Y, the third Z: R'[m][n] = R[p[m]][p[n]], that is R' = P R P^T.
-/// For an even permutation (xyz, yzx, zxy) R' is Rx(a) Ry(b) Rz(c) exactly;
-/// conjugating by an odd one (a reflection) reverses every rotation, so R'
-/// is Rx(-a) Ry(-b) Rz(-c). The xyz extraction, for
-///   R = Rx(a) Ry(b) Rz(c):  R[0][2] = -sin b,  R[0][1]/R[0][0] = tan c,
-///                           R[1][2]/R[2][2] = tan a,
-/// and at gimbal lock (cos b ~ 0), c = 0 and a = atan2(-R[2][1], R[1][1]).
-std::array<double, 3> extractEuler(const Mat3 &r, RotateOrder order) {
-  auto p = axesOf(order);
-  bool odd = order == RotateOrder::XZY || order == RotateOrder::YXZ || order == RotateOrder::ZYX;
-  Mat3 q{};
-  for (int m = 0; m < 3; ++m)
-    for (int n = 0; n < 3; ++n)
-      q[m][n] = r[p[m]][p[n]];
-  double sb = -q[0][2];
-  sb = sb > 1 ? 1 : (sb < -1 ? -1 : sb);
-  double b = std::asin(sb);
-  double a, c;
-  if (std::fabs(q[0][2]) < 1.0 - 1e-9) {
-    a = std::atan2(q[1][2], q[2][2]);
-    c = std::atan2(q[0][1], q[0][0]);
-  } else {
-    c = 0;
-    a = std::atan2(-q[2][1], q[1][1]);
-  }
-  std::array<double, 3> angles{};
-  double sign = odd ? -1.0 : 1.0;
-  angles[p[0]] = sign * a;
-  angles[p[1]] = sign * b;
-  angles[p[2]] = sign * c;
-  return angles;
 }
 
 Mat4 fromMat3(const Mat3 &m) {
@@ -98,42 +58,38 @@ Mat4 fromMat3(const Mat3 &m) {
 
 Mat4 identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
 
-Mat4 multiply(const Mat4 &a, const Mat4 &b) {
-  Mat4 r{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      r[i * 4 + j] = a[i * 4 + 0] * b[0 * 4 + j] + a[i * 4 + 1] * b[1 * 4 + j] +
-                     a[i * 4 + 2] * b[2 * 4 + j] + a[i * 4 + 3] * b[3 * 4 + j];
-  return r;
-}
-
 Mat4 inverseAffine(const Mat4 &m) {
   // Invert the 3x3 part by cofactors, then the translation: t' = -t * A^-1.
   double a[3][3];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       a[i][j] = m[i * 4 + j];
-  double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
-  double c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
-  double c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
-  double det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
+  // The adjugate, row-major, so the nine divisions by det below are one
+  // loop the compiler turns into packed divisions (the same correctly
+  // rounded quotients; the pose job inverts a matrix per parent joint).
+  const double adj[9] = {a[1][1] * a[2][2] - a[1][2] * a[2][1],
+                         a[0][2] * a[2][1] - a[0][1] * a[2][2],
+                         a[0][1] * a[1][2] - a[0][2] * a[1][1],
+                         a[1][2] * a[2][0] - a[1][0] * a[2][2],
+                         a[0][0] * a[2][2] - a[0][2] * a[2][0],
+                         a[0][2] * a[1][0] - a[0][0] * a[1][2],
+                         a[1][0] * a[2][1] - a[1][1] * a[2][0],
+                         a[0][1] * a[2][0] - a[0][0] * a[2][1],
+                         a[0][0] * a[1][1] - a[0][1] * a[1][0]};
+  const double det = a[0][0] * adj[0] + a[0][1] * adj[3] + a[0][2] * adj[6];
   if (std::fabs(det) < 1e-30)
     return identity();
-  double inv[3][3] = {
-      {c00 / det, (a[0][2] * a[2][1] - a[0][1] * a[2][2]) / det,
-       (a[0][1] * a[1][2] - a[0][2] * a[1][1]) / det},
-      {c01 / det, (a[0][0] * a[2][2] - a[0][2] * a[2][0]) / det,
-       (a[0][2] * a[1][0] - a[0][0] * a[1][2]) / det},
-      {c02 / det, (a[0][1] * a[2][0] - a[0][0] * a[2][1]) / det,
-       (a[0][0] * a[1][1] - a[0][1] * a[1][0]) / det}};
+  double inv[9];
+  for (int k = 0; k < 9; ++k)
+    inv[k] = adj[k] / det;
   Mat4 r = identity();
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      r[i * 4 + j] = static_cast<float>(inv[i][j]);
+      r[i * 4 + j] = static_cast<float>(inv[i * 3 + j]);
   for (int j = 0; j < 3; ++j) {
     double t = 0;
     for (int k = 0; k < 3; ++k)
-      t -= m[12 + k] * inv[k][j];
+      t -= m[12 + k] * inv[k * 3 + j];
     r[12 + j] = static_cast<float>(t);
   }
   return r;
@@ -144,10 +100,25 @@ Mat4 rotationMatrix(const float degrees[3], RotateOrder order) {
   return fromMat3(rotation3(rad, order));
 }
 
-Mat4 composeLocal(const JointChannels &c, const float jo[3], RotateOrder order) {
-  double rad[3] = {c.rotate[0] * kDegToRad, c.rotate[1] * kDegToRad, c.rotate[2] * kDegToRad};
+OrientMatrix orientMatrix(const float jo[3]) {
   double joRad[3] = {jo[0] * kDegToRad, jo[1] * kDegToRad, jo[2] * kDegToRad};
-  Mat3 m = mul3(rotation3(rad, order), rotation3(joRad, RotateOrder::XYZ));
+  Mat3 joM = rotation3(joRad, RotateOrder::XYZ);
+  OrientMatrix r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      r.rotation[i][j] = joM[i][j];
+      r.inverse[i][j] = joM[j][i]; // JO^-1 = JO^T for a rotation
+    }
+  return r;
+}
+
+Mat4 composeLocal(const JointChannels &c, const OrientMatrix &jo, RotateOrder order) {
+  double rad[3] = {c.rotate[0] * kDegToRad, c.rotate[1] * kDegToRad, c.rotate[2] * kDegToRad};
+  Mat3 joM;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      joM[i][j] = jo.rotation[i][j];
+  Mat3 m = mul3(rotation3(rad, order), joM);
   // S * M scales the rows of M.
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
@@ -159,31 +130,86 @@ Mat4 composeLocal(const JointChannels &c, const float jo[3], RotateOrder order) 
   return r;
 }
 
-JointChannels decomposeLocal(const Mat4 &local, const float jo[3], RotateOrder order) {
-  JointChannels c;
-  c.translate[0] = local[12];
-  c.translate[1] = local[13];
-  c.translate[2] = local[14];
+Mat4 composeLocal(const JointChannels &c, const float jo[3], RotateOrder order) {
+  return composeLocal(c, orientMatrix(jo), order);
+}
+
+// Euler angles (radians, indexed by axis) of a pure rotation R in `order`.
+//
+// The matrix is relabelled so that the first applied axis becomes X, the
+// second Y, the third Z: R'[m][n] = R[p[m]][p[n]], that is R' = P R P^T.
+// For an even permutation (xyz, yzx, zxy) R' is Rx(a) Ry(b) Rz(c) exactly;
+// conjugating by an odd one (a reflection) reverses every rotation, so R'
+// is Rx(-a) Ry(-b) Rz(-c). The xyz extraction, for
+//   R = Rx(a) Ry(b) Rz(c):  R[0][2] = -sin b,  R[0][1]/R[0][0] = tan c,
+//                           R[1][2]/R[2][2] = tan a,
+// and at gimbal lock (cos b ~ 0), c = 0 and a = atan2(-R[2][1], R[1][1]).
+void decomposeLocal(const Mat4 &local, const OrientMatrix &jo, RotateOrder order, unsigned wanted,
+                    JointChannels &c) {
+  for (int k = 0; k < 3; ++k)
+    if (wanted >> k & 1)
+      c.translate[k] = local[12 + k];
+  const unsigned rotateAxes = wanted >> 3 & 7, scaleAxes = wanted >> 6 & 7;
+  if (!rotateAxes && !scaleAxes)
+    return;
+  // The rotation is read through q = P R P^T (above): row p[0] of
+  // R = M * JO^-1 decides gimbal lock and gives the middle and last angles;
+  // rows p[1] and p[2] are needed only for the first angle. Rows and
+  // entries nobody needs are not computed; each one that is computed is
+  // the same sum as in the full product, so the same bits.
+  const std::array<int, 3> &p = axesOf(order);
+  const bool wantA = rotateAxes >> p[0] & 1, wantB = rotateAxes >> p[1] & 1,
+             wantC = rotateAxes >> p[2] & 1;
+  const unsigned rotationRows = !rotateAxes ? 0u : (1u << p[0]) | (wantA ? 1u << p[1] | 1u << p[2] : 0u);
   Mat3 m{};
   for (int i = 0; i < 3; ++i) {
+    if (!(scaleAxes >> i & 1) && !(rotationRows >> i & 1))
+      continue;
     double len = 0;
     for (int j = 0; j < 3; ++j)
       len += double(local[i * 4 + j]) * local[i * 4 + j];
     len = std::sqrt(len);
-    c.scale[i] = static_cast<float>(len);
-    for (int j = 0; j < 3; ++j)
-      m[i][j] = len > 0 ? local[i * 4 + j] / len : (i == j ? 1.0 : 0.0);
+    if (scaleAxes >> i & 1)
+      c.scale[i] = static_cast<float>(len);
+    if (rotationRows >> i & 1)
+      for (int j = 0; j < 3; ++j)
+        m[i][j] = len > 0 ? local[i * 4 + j] / len : (i == j ? 1.0 : 0.0);
   }
-  // R = M * JO^-1, and JO^-1 = JO^T for a rotation.
-  double joRad[3] = {jo[0] * kDegToRad, jo[1] * kDegToRad, jo[2] * kDegToRad};
-  Mat3 joM = rotation3(joRad, RotateOrder::XYZ);
-  Mat3 joT{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      joT[i][j] = joM[j][i];
-  auto angles = extractEuler(mul3(m, joT), order);
-  for (int i = 0; i < 3; ++i)
-    c.rotate[i] = static_cast<float>(angles[i] * kRadToDeg);
+  if (!rotateAxes)
+    return;
+  // q[r][s] = R[p[r]][p[s]] = sum_k M[p[r]][k] * JO^-1[k][p[s]], as mul3 sums it.
+  auto q = [&](int r, int s) {
+    const int i = p[r], j = p[s];
+    return m[i][0] * jo.inverse[0][j] + m[i][1] * jo.inverse[1][j] + m[i][2] * jo.inverse[2][j];
+  };
+  const bool odd = order == RotateOrder::XZY || order == RotateOrder::YXZ || order == RotateOrder::ZYX;
+  const double q02 = q(0, 2);
+  double a = 0, b = 0, cAngle = 0;
+  if (wantB) {
+    double sb = -q02;
+    sb = sb > 1 ? 1 : (sb < -1 ? -1 : sb);
+    b = std::asin(sb);
+  }
+  if (std::fabs(q02) < 1.0 - 1e-9) {
+    if (wantA)
+      a = std::atan2(q(1, 2), q(2, 2));
+    if (wantC)
+      cAngle = std::atan2(q(0, 1), q(0, 0));
+  } else if (wantA) {
+    a = std::atan2(-q(2, 1), q(1, 1));
+  }
+  const double sign = odd ? -1.0 : 1.0;
+  if (wantA)
+    c.rotate[p[0]] = static_cast<float>(sign * a * kRadToDeg);
+  if (wantB)
+    c.rotate[p[1]] = static_cast<float>(sign * b * kRadToDeg);
+  if (wantC)
+    c.rotate[p[2]] = static_cast<float>(sign * cAngle * kRadToDeg);
+}
+
+JointChannels decomposeLocal(const Mat4 &local, const float jo[3], RotateOrder order) {
+  JointChannels c;
+  decomposeLocal(local, orientMatrix(jo), order, kAllChannels, c);
   return c;
 }
 

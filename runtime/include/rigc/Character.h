@@ -17,7 +17,9 @@
 //      (rigc/Transform.h) into translate / rotate (degrees, joint orient
 //      removed, the joint's rotate order) / scale. Other joints' channels are
 //      their bind values;
-//   2. the rig program runs on the flat channel array (Program::evaluate*);
+//   2. the rig program runs on the flat channel array (translated at load
+//      into a FastProgram, whose frame begins with the channels; the same
+//      results as Program::evaluateRecursive bit for bit);
 //   3. out of Maya space: a driven joint takes the channels the rig wrote
 //      and keeps its other channels (bind values, or its animated local's
 //      channels); an animated joint that is not driven keeps its animated
@@ -37,6 +39,7 @@
 //===----------------------------------------------------------------------===//
 #pragma once
 
+#include "rigc/FastProgram.h"
 #include "rigc/Program.h"
 #include "rigc/Transform.h"
 
@@ -98,7 +101,9 @@ public:
   const Mat4 &bindModel(uint32_t j) const { return bindModel_[j]; }
 
   /// Floats of scratch a job needs. Its first program().plugCount() floats
-  /// are the channel array: after a job they hold what the rig read and wrote.
+  /// are the channel array: after a job they hold what the rig read and wrote
+  /// (they begin the FastProgram frame the rig runs on; the rest of the frame,
+  /// its constants and temporaries, follows, then the job's per-joint data).
   size_t scratchFloats() const;
 
   /// One pose job. animPose: animatedCount() model matrices (engine units);
@@ -109,14 +114,38 @@ public:
                 std::span<Mat4> skinning, std::span<float> scratch) const;
 
 private:
+  /// How step 3 of the job gets a joint's local matrix (decided at load).
+  enum class LocalFrom : uint8_t {
+    Bind,            ///< neither animated nor driven: the bind local
+    AnimatedLocal,   ///< animated, not driven: its animated local, as computed in step 1
+    DrivenTranslate, ///< not animated, only translate channels driven: the bind local's
+                     ///< rotation and scale (the same bits composeLocal would give) with
+                     ///< the driven translation, so no trigonometry per frame
+    DrivenCompose,   ///< otherwise driven: composeLocal of its channels
+  };
+  /// What the job does with a joint, precomputed at load so the per-frame
+  /// loops do no plug lookups and skip every matrix nothing uses.
+  struct JobJoint {
+    LocalFrom localFrom = LocalFrom::Bind;
+    bool needsAnimModel = false; ///< not animated, and some descendant needs its animation model
+    bool needsInverse = false;   ///< an animated child needs inverse(its animation model)
+    bool needsLocal = false;     ///< animated, and its animated local is decomposed or kept
+    uint16_t readMask = 0;       ///< channels (bit k = channel k) the rig reads
+    uint16_t writeMask = 0;      ///< channels the rig writes
+    uint16_t decomposeMask = 0;  ///< animated: channels decomposeLocal must produce
+  };
+
   Program program_;
+  /// program_ translated at load into register code (rigc/FastProgram.h):
+  /// what step 2 runs, with the plain VMs' results bit for bit.
+  FastProgram fast_;
   std::vector<CharacterJoint> joints_;
   std::vector<uint32_t> animated_;
   std::string names_;
   std::vector<uint32_t> nameBegin_, nameLength_;
   std::vector<Mat4> bindLocal_, bindModel_, inverseBindModel_; ///< engine units
-  std::vector<uint8_t> needsChannels_; ///< animated joints whose channels the rig reads or drives
-  std::vector<uint8_t> driven_;        ///< joints with a channel some expression writes
+  std::vector<OrientMatrix> orient_; ///< each joint's joint-orient rotation, built once
+  std::vector<JobJoint> job_;
   float mayaUnitsPerEngineUnit_ = 1.0f;
 };
 

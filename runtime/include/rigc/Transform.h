@@ -36,8 +36,19 @@ struct JointChannels {
 };
 
 Mat4 identity();
-/// a * b (row vectors: apply a, then b).
-Mat4 multiply(const Mat4 &a, const Mat4 &b);
+/// a * b (row vectors: apply a, then b). Inline: the pose job does two or
+/// three per joint per frame, and inlined the result goes straight to its
+/// destination instead of through a returned temporary. Each element is
+/// ((a0*b0 + a1*b1) + a2*b2) + a3*b3, the same rounding wherever it is inlined
+/// (the project builds with -ffp-contract=off).
+inline Mat4 multiply(const Mat4 &a, const Mat4 &b) {
+  Mat4 r;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      r[i * 4 + j] = a[i * 4 + 0] * b[0 * 4 + j] + a[i * 4 + 1] * b[1 * 4 + j] +
+                     a[i * 4 + 2] * b[2 * 4 + j] + a[i * 4 + 3] * b[3 * 4 + j];
+  return r;
+}
 /// Inverse of an affine matrix (last column 0, 0, 0, 1). Singular -> identity.
 Mat4 inverseAffine(const Mat4 &m);
 
@@ -48,5 +59,28 @@ Mat4 composeLocal(const JointChannels &c, const float jointOrientDegrees[3], Rot
 /// The inverse of composeLocal (see the header comment on gimbal lock and scale).
 JointChannels decomposeLocal(const Mat4 &local, const float jointOrientDegrees[3],
                              RotateOrder order);
+
+/// A joint orient's rotation matrix (and its inverse, the transpose), in the
+/// double precision composeLocal and decomposeLocal compute it in. A joint
+/// orient is a bind-time constant, so the pose job (rigc/Character.h) builds
+/// this once per joint at load instead of six sin/cos per joint per frame;
+/// the overloads below give the angle-taking ones' results bit for bit.
+struct OrientMatrix {
+  double rotation[3][3];
+  double inverse[3][3];
+};
+OrientMatrix orientMatrix(const float jointOrientDegrees[3]);
+/// S * R(order) * JO * T, as composeLocal above.
+Mat4 composeLocal(const JointChannels &c, const OrientMatrix &jo, RotateOrder order);
+
+/// Channel bits for decomposeLocal's `wanted`: bit k is channel k in
+/// translateX .. scaleZ order (rigc/Character.h's plug-map order).
+inline constexpr unsigned kAllChannels = 0x1FF;
+/// decomposeLocal restricted to the channels in `wanted`: those are written
+/// into `out` (with exactly the values the full decomposition gives), the
+/// others are left as they were. Skips the trigonometry of rotation angles
+/// nobody reads, and the whole rotation when no rotate channel is wanted.
+void decomposeLocal(const Mat4 &local, const OrientMatrix &jo, RotateOrder order, unsigned wanted,
+                    JointChannels &out);
 
 } // namespace rigc

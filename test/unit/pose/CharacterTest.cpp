@@ -175,7 +175,9 @@ TEST(Character, BatchOnThreadPoolEqualsOneByOne) {
                               characters[1])
                   .ok);
   const Character &c = characters[0];
-  ASSERT_EQ(c.scratchFloats(), characters[1].scratchFloats());
+  // Each rig's frame has its own size (its own constants): one scratch size
+  // large enough for either character.
+  const size_t scratchSize = std::max(c.scratchFloats(), characters[1].scratchFloats());
   constexpr size_t kJobs = 200;
   std::vector<std::vector<Mat4>> anim(kJobs), model(kJobs), skin(kJobs), expectModel(kJobs),
       expectSkin(kJobs);
@@ -189,8 +191,8 @@ TEST(Character, BatchOnThreadPoolEqualsOneByOne) {
     skin[i].resize(4);
     expectModel[i].resize(4);
     expectSkin[i].resize(4);
-    scratch[i].resize(c.scratchFloats());
-    std::vector<float> own(c.scratchFloats());
+    scratch[i].resize(scratchSize);
+    std::vector<float> own(scratchSize);
     ASSERT_TRUE(characters[i % 2].evaluate(anim[i], expectModel[i], expectSkin[i], own));
   }
   ThreadPool pool(3);

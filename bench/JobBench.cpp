@@ -1,0 +1,344 @@
+//===- JobBench.cpp - the whole pose job of one character, and of a crowd ---===//
+//
+// What an engine pays per character per frame, not just the expressions: the
+// synthetic 147-joint character (utils/make_synthetic_character.py: 68
+// animated joints, 79 helpers, the seed's 134 expressions writing the
+// helpers' channels; built to a .rigc by `rigc pose --write-character`)
+// through rigc::Character::evaluate: engine model matrices -> Maya channels
+// (decomposition of what the rig reads), the 134 expressions, channels ->
+// render-pose model matrices for all 147 joints.
+//
+//   BM_Job_SingleThread       one job per iteration on the calling thread
+//   BM_Job_SingleThreadSkin   the same, also writing the skinning matrices
+//   BM_Job_Expressions        the job's rig program alone on the channel
+//                             arrays the job produced (what the VM benchmarks
+//                             of RigBench.cpp measure, on this rig)
+//   BM_Job_ExpressionsFast    the same on the rig's FastProgram translation,
+//                             which is what the job runs
+//   BM_Job_ThreadPool/<t>     a batch of 64 characters through
+//                             rigc::evaluateBatch with t threads running jobs
+//                             (the caller plus a ThreadPool of t-1 workers,
+//                             which is how ThreadPool counts), timed in wall
+//                             clock; `per_character` is the batch time / 64,
+//                             so t=1 over t=2 is the scaling on two cores;
+//                             `parallelism` (process CPU / wall time) says
+//                             whether the threads actually ran at once.
+//
+// Each iteration takes a fresh animation pose from 64 precomputed ones (the
+// bind pose with every animated joint rotated by up to +-35 degrees per axis,
+// the hips moved and the bones stretched by up to 1 cm), so nothing is hoisted out of the loop. Before timing,
+// every pose is run once and checked: the job must accept its buffers, the
+// helpers the rig drives must move with the pose, and the batch must give
+// each job's single-threaded result bit for bit. `allocs/iter` counts every
+// operator new of any thread during the timed calls (bench/AllocCounter.cpp);
+// the runtime promises zero.
+//
+//===----------------------------------------------------------------------===//
+#include "rigc/Character.h"
+#include "rigc/FastProgram.h"
+#include "rigc/ThreadPool.h"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <time.h>
+
+namespace rigc_bench { // bench/AllocCounter.cpp
+uint64_t allocationCount();
+void setAllocationCounting(bool on);
+} // namespace rigc_bench
+
+namespace {
+
+using rigc::Mat4;
+using rigc::character_format::kNoIndex;
+
+constexpr int kPoses = 64;
+
+/// Allocation counting on for a timed loop's lifetime.
+struct CountAllocations {
+  CountAllocations() { rigc_bench::setAllocationCounting(true); }
+  ~CountAllocations() { rigc_bench::setAllocationCounting(false); }
+};
+constexpr int kBatch = 64;
+
+struct JobWorkload {
+  rigc::Character character;
+  std::vector<std::vector<Mat4>> poses;       ///< animatedCount() model matrices each
+  std::vector<std::vector<float>> channels;   ///< the job's channel array for each pose
+  std::string error;                          ///< why the workload is unusable, if it is
+};
+
+/// An animation pose: every animated joint's bind channels plus a random
+/// rotation (and the root a random offset), composed parent-first the way
+/// the engine's animation system produces model matrices.
+std::vector<Mat4> makePose(const rigc::Character &c, std::mt19937 &rng) {
+  std::uniform_real_distribution<float> angle(-35.0f, 35.0f), shift(-20.0f, 20.0f);
+  const float units = c.mayaUnitsPerEngineUnit();
+  std::vector<Mat4> animModel(c.jointCount()), pose(c.animatedCount());
+  for (uint32_t j = 0; j < c.jointCount(); ++j) {
+    const rigc::CharacterJoint &joint = c.joint(j);
+    rigc::JointChannels ch = joint.bind;
+    if (joint.animatedIndex != kNoIndex) {
+      for (int k = 0; k < 3; ++k)
+        ch.rotate[k] += angle(rng);
+      // The root moves; other bones stretch a little (squash and stretch),
+      // so the expressions reading translations see them change too.
+      for (int k = 0; k < 3; ++k)
+        ch.translate[k] += joint.parent == kNoIndex ? shift(rng) : shift(rng) / 20;
+    }
+    Mat4 local = rigc::composeLocal(ch, joint.jointOrient, joint.rotateOrder);
+    for (int k = 12; k < 15; ++k)
+      local[k] /= units;
+    animModel[j] = joint.parent == kNoIndex ? local : rigc::multiply(local, animModel[joint.parent]);
+    if (joint.animatedIndex != kNoIndex)
+      pose[joint.animatedIndex] = animModel[j];
+  }
+  return pose;
+}
+
+JobWorkload &jobWorkload() {
+  static JobWorkload w = [] {
+    JobWorkload w;
+    {
+      // allocs/iter = 0 means something only if the counter counts.
+      CountAllocations counting;
+      const uint64_t before = rigc_bench::allocationCount();
+      auto probe = std::make_unique<int>(1);
+      benchmark::DoNotOptimize(probe.get());
+      if (rigc_bench::allocationCount() != before + 1) {
+        w.error = "the allocation counter (bench/AllocCounter.cpp) does not count";
+        return w;
+      }
+    }
+    std::ifstream in(RIGC_JOB_CHARACTER_RIGC, std::ios::binary);
+    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+    rigc::CharacterLoadStatus s = rigc::Character::load(bytes, w.character);
+    if (!s.ok) {
+      w.error = "cannot load " RIGC_JOB_CHARACTER_RIGC ": " + s.message;
+      return w;
+    }
+    const rigc::Character &c = w.character;
+    std::mt19937 rng(7);
+    for (int k = 0; k < kPoses; ++k)
+      w.poses.push_back(makePose(c, rng));
+
+    // Check before timing: every job runs and gives finite matrices, and the
+    // rig's outputs (the helpers' channels) change with the pose.
+    std::vector<Mat4> model(c.jointCount());
+    std::vector<float> scratch(c.scratchFloats());
+    for (int k = 0; k < kPoses; ++k) {
+      if (!c.evaluate(w.poses[k], model, {}, scratch)) {
+        w.error = "the job refused its buffers";
+        return w;
+      }
+      for (const Mat4 &m : model)
+        for (float v : m)
+          if (!std::isfinite(v)) {
+            w.error = "the job produced a non-finite matrix";
+            return w;
+          }
+      w.channels.emplace_back(scratch.begin(), scratch.begin() + c.program().plugCount());
+    }
+    uint32_t outputs = 0, moved = 0;
+    for (uint32_t p = 0; p < c.program().plugCount(); ++p)
+      if (c.program().isOutput(p)) {
+        ++outputs;
+        moved += w.channels[0][p] != w.channels[1][p];
+      }
+    // Some outputs only read scale channels, which the animation leaves at 1.
+    if (outputs < 134 || moved * 4 < outputs * 3) {
+      w.error = std::to_string(moved) + " of " + std::to_string(outputs) +
+                " rig outputs change with the pose";
+      return w;
+    }
+    return w;
+  }();
+  return w;
+}
+
+void BM_Job_SingleThread(benchmark::State &state, bool skin) {
+  JobWorkload &w = jobWorkload();
+  if (!w.error.empty()) {
+    state.SkipWithError(w.error.c_str());
+    return;
+  }
+  const rigc::Character &c = w.character;
+  std::vector<Mat4> model(c.jointCount()), skinning(skin ? c.jointCount() : 0);
+  std::vector<float> scratch(c.scratchFloats());
+  uint64_t allocs = 0;
+  size_t k = 0;
+  bool ok = true;
+  CountAllocations counting;
+  for (auto _ : state) {
+    const std::vector<Mat4> &pose = w.poses[k++ % kPoses];
+    const uint64_t before = rigc_bench::allocationCount();
+    ok &= c.evaluate(pose, model, skinning, scratch);
+    allocs += rigc_bench::allocationCount() - before;
+    benchmark::DoNotOptimize(model.data());
+    benchmark::ClobberMemory();
+  }
+  if (!ok)
+    state.SkipWithError("a job failed");
+  state.counters["joints"] = c.jointCount();
+  state.counters["expressions"] = c.program().expressionCount();
+  state.counters["allocs/iter"] =
+      benchmark::Counter(static_cast<double>(allocs), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK_CAPTURE(BM_Job_SingleThread, single, false)->Name("BM_Job_SingleThread");
+BENCHMARK_CAPTURE(BM_Job_SingleThread, skin, true)->Name("BM_Job_SingleThreadSkin");
+
+void BM_Job_Expressions(benchmark::State &state) {
+  JobWorkload &w = jobWorkload();
+  if (!w.error.empty()) {
+    state.SkipWithError(w.error.c_str());
+    return;
+  }
+  const rigc::Program &p = w.character.program();
+  std::vector<float> channels(p.plugCount());
+  uint64_t allocs = 0;
+  size_t k = 0;
+  CountAllocations counting;
+  for (auto _ : state) {
+    const std::vector<float> &in = w.channels[k++ % kPoses];
+    std::memcpy(channels.data(), in.data(), in.size() * sizeof(float));
+    const uint64_t before = rigc_bench::allocationCount();
+    p.evaluateRecursive(channels);
+    allocs += rigc_bench::allocationCount() - before;
+    benchmark::DoNotOptimize(channels.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["allocs/iter"] =
+      benchmark::Counter(static_cast<double>(allocs), benchmark::Counter::kAvgIterations);
+  state.counters["ns/expr"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * p.expressionCount(),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Job_Expressions);
+
+/// The same on the FastProgram translation, which is what the job runs.
+void BM_Job_ExpressionsFast(benchmark::State &state) {
+  JobWorkload &w = jobWorkload();
+  if (!w.error.empty()) {
+    state.SkipWithError(w.error.c_str());
+    return;
+  }
+  const rigc::Program &p = w.character.program();
+  const rigc::FastProgram fast(p);
+  std::vector<float> frame(fast.frameSize());
+  fast.initializeFrame(frame);
+  // Same results as the recursive VM, before timing.
+  for (const std::vector<float> &in : w.channels) {
+    std::vector<float> reference = in;
+    p.initializeChannels(reference);
+    p.evaluateRecursive(reference);
+    std::memcpy(frame.data(), in.data(), in.size() * sizeof(float));
+    fast.initializeFrame(frame);
+    fast.evaluate(frame);
+    if (std::memcmp(frame.data(), reference.data(), reference.size() * sizeof(float)) != 0) {
+      state.SkipWithError("FastProgram and the recursive VM disagree");
+      return;
+    }
+  }
+  uint64_t allocs = 0;
+  size_t k = 0;
+  CountAllocations counting;
+  for (auto _ : state) {
+    const std::vector<float> &in = w.channels[k++ % kPoses];
+    std::memcpy(frame.data(), in.data(), in.size() * sizeof(float));
+    const uint64_t before = rigc_bench::allocationCount();
+    fast.evaluate(frame);
+    allocs += rigc_bench::allocationCount() - before;
+    benchmark::DoNotOptimize(frame.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["allocs/iter"] =
+      benchmark::Counter(static_cast<double>(allocs), benchmark::Counter::kAvgIterations);
+  state.counters["ns/expr"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * p.expressionCount(),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Job_ExpressionsFast);
+
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+void runThreadPool(benchmark::State &state, int batch) {
+  JobWorkload &w = jobWorkload();
+  if (!w.error.empty()) {
+    state.SkipWithError(w.error.c_str());
+    return;
+  }
+  const rigc::Character &c = w.character;
+  const unsigned threads = static_cast<unsigned>(state.range(0));
+  rigc::ThreadPool pool(threads - 1);
+  // Each character owns its outputs and scratch, as in a game: separate
+  // allocations, so no two jobs write the same cache line.
+  std::vector<std::vector<Mat4>> models(batch, std::vector<Mat4>(c.jointCount()));
+  std::vector<std::vector<float>> scratch(batch, std::vector<float>(c.scratchFloats()));
+  std::vector<rigc::PoseJob> jobs(batch);
+  auto setUp = [&](size_t frame) {
+    for (int i = 0; i < batch; ++i) {
+      jobs[i].character = &c;
+      jobs[i].animPose = w.poses[(frame + i) % kPoses];
+      jobs[i].renderModel = models[i];
+      jobs[i].scratch = scratch[i];
+      jobs[i].ok = false;
+    }
+  };
+
+  // The batch must give each job's single-threaded result bit for bit.
+  setUp(3);
+  rigc::evaluateBatch(pool, jobs);
+  std::vector<Mat4> single(c.jointCount());
+  std::vector<float> singleScratch(c.scratchFloats());
+  for (int i = 0; i < batch; ++i) {
+    c.evaluate(jobs[i].animPose, single, {}, singleScratch);
+    if (!jobs[i].ok || std::memcmp(single.data(), models[i].data(), single.size() * sizeof(Mat4))) {
+      state.SkipWithError("a batch result differs from the single-threaded job");
+      return;
+    }
+  }
+
+  uint64_t allocs = 0;
+  size_t frame = 0;
+  CountAllocations counting;
+  const double cpu0 = processCpuSeconds();
+  const auto wall0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    setUp(frame++);
+    const uint64_t before = rigc_bench::allocationCount();
+    rigc::evaluateBatch(pool, jobs);
+    allocs += rigc_bench::allocationCount() - before;
+    benchmark::ClobberMemory();
+  }
+  // Process CPU time over wall time: about `threads` when the threads really
+  // ran at once, about 1 when the machine had no second core free for them
+  // (then per_character cannot scale, whatever the pool does).
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  state.counters["parallelism"] = wall > 0 ? (processCpuSeconds() - cpu0) / wall : 0;
+  state.counters["threads"] = threads;
+  state.counters["per_character"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * batch,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["allocs/iter"] =
+      benchmark::Counter(static_cast<double>(allocs), benchmark::Counter::kAvgIterations);
+}
+void BM_Job_ThreadPool(benchmark::State &state) { runThreadPool(state, kBatch); }
+BENCHMARK(BM_Job_ThreadPool)->Arg(1)->Arg(2)->UseRealTime()->MeasureProcessCPUTime();
+
+} // namespace

@@ -1,0 +1,309 @@
+//===- FastProgramTest.cpp - the load-time fast paths against the plain VM --===//
+//
+// A FastProgram (scalar linear code, affine chains, and the 4- and 8-lane
+// batch kernels) must give exactly the bits of Program::evaluateRecursive on
+// the same channels. Rigs here are built the way rigc builds real ones: source
+// text in the whole language (test/support/RandomExpr.h), lowered, optimized
+// at -O0/-O1/-O2, written as .rigb and loaded by the verifier; expressions
+// read shared input plugs and each other's outputs. Inputs include the values
+// where vector and scalar code could part ways: NaN, infinities, -0, ties.
+//
+//===----------------------------------------------------------------------===//
+#include "backend/RigFile.h"
+#include "frontend/Frontend.h"
+#include "ir/Rig.h"
+#include "rigc/FastProgram.h"
+#include "rigc/Program.h"
+#include "test/support/RandomExpr.h"
+#include "test/support/RunPipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+
+using namespace rigc;
+
+namespace {
+
+/// Equal bits; any NaN equals any NaN (C++ leaves a propagated NaN's sign
+/// and payload to the compiler, and the VMs share one compiler's choices
+/// only within one function).
+::testing::AssertionResult sameBits(float expected, float actual) {
+  if (std::bit_cast<uint32_t>(expected) == std::bit_cast<uint32_t>(actual) ||
+      (std::isnan(expected) && std::isnan(actual)))
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "expected " << expected << " (0x" << std::hex
+                                       << std::bit_cast<uint32_t>(expected) << ") got " << actual
+                                       << " (0x" << std::bit_cast<uint32_t>(actual) << ")";
+}
+
+Program loadModule(const ir::Module &m) {
+  SourceManager sm;
+  std::ostringstream text;
+  DiagnosticEngine diag(sm, text);
+  std::vector<uint8_t> bytes;
+  EXPECT_TRUE(backend::writeRigFile(m, bytes, diag)) << text.str();
+  Program p;
+  LoadStatus s = Program::load(bytes, p);
+  EXPECT_TRUE(s.ok()) << loadErrorName(s.error) << ": " << s.message;
+  return p;
+}
+
+/// Internal-form texts -> a rig: expression e's .I[n] reads "in.<n>" or,
+/// now and then, an earlier expression's output; its .O[k] writes "e<e>.o<k>".
+ir::Module rigFromSources(const std::vector<std::string> &sources, std::mt19937_64 &rng,
+                          bool exactInputs = false) {
+  ir::Module rig;
+  std::vector<std::string> outputs;
+  for (size_t e = 0; e < sources.size(); ++e) {
+    ir::Module one;
+    std::string errors;
+    EXPECT_TRUE(frontend::compileInternalText(sources[e], one, &errors, "e" + std::to_string(e)))
+        << errors << "\n" << sources[e];
+    ir::Function f = std::move(one.functions.at(0));
+    for (size_t n = 0; n < f.inputs.size(); ++n)
+      f.inputs[n].plug = exactInputs ? "in." + std::to_string(n)
+                         : (!outputs.empty() && rng() % 4 == 0)
+                             ? outputs[rng() % outputs.size()]
+                             : "in." + std::to_string(n + rng() % 3);
+    for (size_t k = 0; k < f.outputs.size(); ++k) {
+      f.outputs[k].plug = "e" + std::to_string(e) + ".o" + std::to_string(k);
+      outputs.push_back(f.outputs[k].plug);
+    }
+    rig.functions.push_back(std::move(f));
+  }
+  return rig;
+}
+
+const float kSpecial[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, -0.5f, 2.5f, 10.0f, 25.0f,
+                                   std::numeric_limits<float>::infinity(),
+                                   -std::numeric_limits<float>::infinity(),
+                                   std::numeric_limits<float>::quiet_NaN(), 1e-40f, 3e38f};
+constexpr size_t kNumSpecial = std::size(kSpecial);
+
+float interestingValue(std::mt19937_64 &rng) {
+  if (rng() % 5 == 0)
+    return kSpecial[rng() % std::size(kSpecial)];
+  return std::uniform_real_distribution<float>(-120.0f, 120.0f)(rng);
+}
+
+/// Runs `p` with the recursive VM, the scalar FastProgram and every batch
+/// width this machine supports on `poses` (channel arrays), and compares.
+void checkPoses(const Program &p, std::vector<std::vector<float>> poses, const std::string &what) {
+  const FastProgram fast(p);
+  ASSERT_GE(fast.frameSize(), p.plugCount());
+  const size_t kPoses = poses.size();
+  std::vector<std::vector<float>> expected = poses;
+  for (auto &channels : expected)
+    p.evaluateRecursive(channels);
+
+  // Scalar: the frame's first plugCount floats are the channels.
+  for (size_t k = 0; k < kPoses; ++k) {
+    std::vector<float> frame(fast.frameSize(), 12345.0f);
+    fast.initializeFrame(frame);
+    for (uint32_t plug = 0; plug < p.plugCount(); ++plug)
+      if (!p.isOutput(plug))
+        frame[plug] = poses[k][plug];
+    fast.evaluate(frame);
+    for (uint32_t plug = 0; plug < p.plugCount(); ++plug)
+      ASSERT_TRUE(sameBits(expected[k][plug], frame[plug]))
+          << what << ": scalar, pose " << k << ", plug " << p.plugName(plug);
+  }
+
+  for (unsigned width : {4u, 8u}) {
+    if (!FastProgram::supportsBatchWidth(width))
+      continue;
+    // Exactly the channels: the batch kernel keeps nothing else in a block.
+    std::vector<float> block(size_t(p.plugCount()) * width, -777.0f);
+    fast.initializeBlock(block, width);
+    for (size_t first = 0; first < kPoses; first += width) {
+      for (unsigned lane = 0; lane < width; ++lane)
+        fast.packLane(poses[(first + lane) % kPoses], block, width, lane);
+      fast.evaluateBlock(block, width);
+      for (unsigned lane = 0; lane < width; ++lane) {
+        std::vector<float> channels(p.plugCount());
+        fast.unpackLane(block, width, lane, channels);
+        for (uint32_t plug = 0; plug < p.plugCount(); ++plug)
+          ASSERT_TRUE(sameBits(expected[(first + lane) % kPoses][plug], channels[plug]))
+              << what << ": width " << width << ", pose " << (first + lane) % kPoses << ", plug "
+              << p.plugName(plug);
+      }
+    }
+  }
+}
+
+/// checkPoses on 8 random poses (inputs uniform, now and then a special value).
+void checkRig(const Program &p, std::mt19937_64 &rng, const std::string &what) {
+  std::vector<std::vector<float>> poses(8, std::vector<float>(p.plugCount()));
+  for (auto &pose : poses) {
+    p.initializeChannels(pose);
+    for (uint32_t plug = 0; plug < p.plugCount(); ++plug)
+      if (!p.isOutput(plug))
+        pose[plug] = interestingValue(rng);
+  }
+  checkPoses(p, std::move(poses), what);
+}
+
+} // namespace
+
+TEST(FastProgram, RandomRigsAtEveryLevelMatchTheRecursiveVm) {
+  std::mt19937_64 rng(2026);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<std::string> sources;
+    const unsigned expressions = 1 + unsigned(rng() % 8);
+    for (unsigned e = 0; e < expressions; ++e)
+      sources.push_back(rigc::testing::randomExpressionSource(rng, 1 + unsigned(rng() % 5), 4));
+    for (int level = 0; level <= 2; ++level) {
+      ir::Module rig = rigFromSources(sources, rng);
+      std::string errors;
+      ASSERT_TRUE(rigc::testing::runLevel(rig, level, errors)) << errors;
+      const std::string what = "trial " + std::to_string(trial) + " -O" + std::to_string(level);
+      Program p = loadModule(rig);
+      if (p.expressionCount() == 0 && !rig.functions.empty())
+        continue;
+      checkRig(p, rng, what);
+    }
+  }
+}
+
+TEST(FastProgram, EveryOperationOnSpecialValues) {
+  // One expression per built-in and operator, on inputs that include NaN,
+  // infinities and signed zeros: the vector forms of min, max, clamp, the
+  // comparisons and the selects must treat them as the scalar code does.
+  const char *const kBodies[] = {
+      ".I[0] + .I[1]", ".I[0] - .I[1]", ".I[0] * .I[1]", ".I[0] / .I[1]", "-.I[0]",
+      ".I[0] % .I[1]", "min(.I[0], .I[1])", "max(.I[0], .I[1])", "clamp(.I[0], .I[1], .I[2])",
+      "abs(.I[0])", "sign(.I[0])", ".I[0] == .I[1]", ".I[0] != .I[1]", ".I[0] < .I[1]",
+      ".I[0] <= .I[1]", ".I[0] > .I[1]", ".I[0] >= .I[1]", ".I[0] && .I[1]", ".I[0] || .I[1]",
+      "!.I[0]", ".I[0] ? .I[1] : .I[2]", ".I[0] < .I[1] ? .I[2] : .I[0]",
+      "sqrt(.I[0])", "sin(.I[0])", "cosd(.I[0])", "pow(.I[0], .I[1])", "floor(.I[0])",
+      "linstep(.I[0], .I[1], .I[2])", "smoothstep(.I[0], .I[1], .I[2])",
+      "hermite(.I[0], .I[1], .I[2], .I[0], .I[1])", "atan2d(.I[0], .I[1])",
+      ".I[0] * 0.5 + .I[1] * -0.25 + .I[2] / 3 + 1.5", ".I[0] * .I[1]", ".I[0]", "7.5"};
+  std::mt19937_64 rng(11);
+  std::vector<std::string> sources;
+  for (const char *body : kBodies)
+    sources.push_back(std::string(".O[0] = ") + body + ";");
+  for (int level = 0; level <= 2; ++level) {
+    ir::Module rig = rigFromSources(sources, rng, /*exactInputs=*/true);
+    std::string errors;
+    ASSERT_TRUE(rigc::testing::runLevel(rig, level, errors)) << errors;
+    Program p = loadModule(rig);
+    // Every combination of special values on in.0, in.1, in.2.
+    const uint32_t in[3] = {p.findPlug("in.0"), p.findPlug("in.1"), p.findPlug("in.2")};
+    ASSERT_NE(in[2], Program::kNoPlug);
+    std::vector<std::vector<float>> poses;
+    for (size_t k = 0; k < kNumSpecial * kNumSpecial * kNumSpecial; ++k) {
+      std::vector<float> pose(p.plugCount());
+      p.initializeChannels(pose);
+      pose[in[0]] = kSpecial[k % kNumSpecial];
+      pose[in[1]] = kSpecial[k / kNumSpecial % kNumSpecial];
+      pose[in[2]] = kSpecial[k / (kNumSpecial * kNumSpecial)];
+      poses.push_back(std::move(pose));
+    }
+    checkPoses(p, std::move(poses), "-O" + std::to_string(level));
+  }
+}
+
+TEST(FastProgram, AffineExpressionsAreGroupedAndConstantsShared) {
+  // A sum of three scaled channels plus an offset is one affine chain after
+  // -O2 (madd(z, k3, madd(y, k2, madd(x, k1, c)))); `x * 0.5` is a mul. Pure
+  // affine expressions of one level are grouped by term count and start: here
+  // a group of one 3-term chain with a start, and one of two 1-term muls.
+  // Two expressions using the same constant share its frame slot.
+  std::mt19937_64 rng(3);
+  ir::Module rig = rigFromSources({".O[0] = 2.5 + .I[0]/10 + .I[1]/-30 + (.I[2] - 4)/8;",
+                                   ".O[0] = .I[0] * 0.5;", ".O[0] = .I[1] * 0.5;"},
+                                  rng, /*exactInputs=*/true);
+  std::string errors;
+  ASSERT_TRUE(rigc::testing::runLevel(rig, 2, errors)) << errors;
+  Program p = loadModule(rig);
+  const FastProgram fast(p);
+  EXPECT_EQ(fast.groupCount(), 2u);
+  EXPECT_EQ(fast.groupedExpressionCount(), 3u);
+  EXPECT_EQ(fast.affineChainCount(), 0u);
+  EXPECT_EQ(fast.instructionCount(), 3u); // two groups and the final halt
+  uint32_t stored = 0;
+  for (uint32_t e = 0; e < p.expressionCount(); ++e)
+    stored += static_cast<uint32_t>(p.expression(e).constants.size());
+  EXPECT_EQ(stored, 6u); // as stored, per expression: 4 + 1 + 1
+  // Frame: the plugs, the 5 distinct constants, and one temporary (the chain's
+  // inner madds hold it before they are merged; roots write their channels).
+  EXPECT_EQ(fast.frameSize(), p.plugCount() + 5u + 1u);
+  checkRig(p, rng, "grouped");
+}
+
+TEST(FastProgram, LongChainsAndSelectsStayInstructions) {
+  // Six terms are more than a group takes: one Affine instruction. The arms
+  // of the compare-and-select read only channels and constants, so the scalar
+  // code hoists them into the level's groups (a 2-term chain with a start, a
+  // madd) writing temporaries of their own, and the select, left alone, forms
+  // a group of compare-and-selects.
+  std::mt19937_64 rng(4);
+  ir::Module rig = rigFromSources(
+      {".O[0] = 1 + .I[0]/2 + .I[1]/3 + .I[2]/4 + .I[3]/5 + .I[4]/6 + .I[5]/7;",
+       "if (.I[0] > 10) .O[0] = .I[0]/3 + .I[1]/5 - 2; else .O[0] = .I[1]/7 + 1;"},
+      rng, /*exactInputs=*/true);
+  std::string errors;
+  ASSERT_TRUE(rigc::testing::runLevel(rig, 2, errors)) << errors;
+  Program p = loadModule(rig);
+  const FastProgram fast(p);
+  EXPECT_EQ(fast.groupCount(), 2u);
+  EXPECT_EQ(fast.groupedExpressionCount(), 0u);
+  EXPECT_EQ(fast.affineChainCount(), 1u); // the 6-term sum
+  EXPECT_EQ(fast.instructionCount(), 5u); // two groups, the selects' group, the sum, halt
+  for (int round = 0; round < 50; ++round)
+    checkRig(p, rng, "long chains, round " + std::to_string(round));
+}
+
+TEST(FastProgram, GroupsRespectDependencies) {
+  // e1 reads e0's output and e2 reads e1's: three levels, so three groups in
+  // order. Were they one group in file order, or e1 ran before e0, e1 would
+  // read e0's init value and differ from the recursive VM.
+  ir::Module rig;
+  const char *const kSources[] = {".O[0] = .I[0] * 0.5 + 1;", ".O[0] = .I[0] * 2 + 3;",
+                                  ".O[0] = .I[0] * 3 + .I[1] * 4;", ".O[0] = .I[0] * 8 + 1;"};
+  const char *const kInputs[][2] = {{"in.0", ""}, {"e0.o0", ""}, {"e1.o0", "in.1"}, {"in.1", ""}};
+  for (int e = 0; e < 4; ++e) {
+    ir::Module one;
+    std::string errors;
+    ASSERT_TRUE(frontend::compileInternalText(kSources[e], one, &errors, "e" + std::to_string(e)))
+        << errors;
+    ir::Function f = std::move(one.functions.at(0));
+    for (size_t n = 0; n < f.inputs.size(); ++n)
+      f.inputs[n].plug = kInputs[e][n];
+    f.outputs[0].plug = "e" + std::to_string(e) + ".o0";
+    f.outputs[0].init = -100.0f;
+    rig.functions.push_back(std::move(f));
+  }
+  std::string errors;
+  ASSERT_TRUE(rigc::testing::runLevel(rig, 2, errors)) << errors;
+  Program p = loadModule(rig);
+  const FastProgram fast(p);
+  // Level 0: e0 and e3 (madd, same shape: one group); level 1: e1; level 2: e2.
+  EXPECT_EQ(fast.groupCount(), 3u);
+  EXPECT_EQ(fast.groupedExpressionCount(), 4u);
+  std::mt19937_64 rng(5);
+  for (int round = 0; round < 20; ++round)
+    checkRig(p, rng, "dependent groups, round " + std::to_string(round));
+}
+
+TEST(FastProgram, EmptyProgram) {
+  Program empty;
+  const FastProgram fast(empty);
+  EXPECT_EQ(fast.frameSize(), 0u);
+  std::vector<float> frame;
+  fast.initializeFrame(frame);
+  fast.evaluate(frame); // nothing to do, and nothing read
+  for (unsigned width : {4u, 8u})
+    if (FastProgram::supportsBatchWidth(width))
+      fast.evaluateBlock(frame, width);
+  EXPECT_FALSE(FastProgram::supportsBatchWidth(1));
+  if (FastProgram::batchWidth() != 0) {
+    EXPECT_TRUE(FastProgram::supportsBatchWidth(FastProgram::batchWidth()));
+  }
+}
