@@ -141,16 +141,19 @@ bool measure(const ir::Function &f, ir::ValueId root, uint64_t &nodes, unsigned 
       }
     // A select absorbs a comparison condition: its operands are the comparison's two
     // plus then/else, and the comparison node itself disappears.
-    std::vector<ir::ValueId> children = in.operands;
-    if (in.op == ir::Op::Select && fusesIntoSelect(f, in.operands[0])) {
-      const ir::Instr &cmp = f.at(in.operands[0]);
-      children = {cmp.operands[0], cmp.operands[1], in.operands[1], in.operands[2]};
-    }
     uint64_t s = 1;
     unsigned h = 0;
-    for (ir::ValueId c : children) {
+    auto addChild = [&](ir::ValueId c) {
       s = std::min(kSaturate, s + size[c]);
       h = std::max(h, height[c]);
+    };
+    if (in.op == ir::Op::Select && fusesIntoSelect(f, in.operands[0])) {
+      const ir::Instr &cmp = f.at(in.operands[0]);
+      for (ir::ValueId c : {cmp.operands[0], cmp.operands[1], in.operands[1], in.operands[2]})
+        addChild(c);
+    } else {
+      for (ir::ValueId c : in.operands)
+        addChild(c);
     }
     size[v] = s;
     height[v] = h + 1;
@@ -165,35 +168,36 @@ bool measure(const ir::Function &f, ir::ValueId root, uint64_t &nodes, unsigned 
 bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression &out,
                   std::string &error) {
   out = EncodedExpression();
-  const std::string where = "expression '@" + f.name + "'";
+  // Built only for an error: the success path makes no message strings.
+  auto where = [&f] { return "expression '@" + f.name + "'"; };
   if (outputIndex >= f.outputs.size()) {
-    error = where + " has no output " + std::to_string(outputIndex);
+    error = where() + " has no output " + std::to_string(outputIndex);
     return false;
   }
   const ir::OutputDecl &o = f.outputs[outputIndex];
   if (o.value == ir::kNoValue || o.value >= f.body.size()) {
-    error = where + ": output " + std::to_string(outputIndex) + " has no value";
+    error = where() + ": output " + std::to_string(outputIndex) + " has no value";
     return false;
   }
   if (f.inputs.size() > format::kMaxLeafIndex) {
-    error = where + " has " + std::to_string(f.inputs.size()) + " inputs; at most " +
+    error = where() + " has " + std::to_string(f.inputs.size()) + " inputs; at most " +
             std::to_string(format::kMaxLeafIndex) + " fit in one expression";
     return false;
   }
   uint64_t nodes = 0;
   unsigned depth = 0;
   if (!measure(f, o.value, nodes, depth, error)) {
-    error = where + ": " + error;
+    error = where() + ": " + error;
     return false;
   }
   if (nodes > format::kMaxCodeLength) {
-    error = where + ": output " + std::to_string(outputIndex) + " unfolds to " +
+    error = where() + ": output " + std::to_string(outputIndex) + " unfolds to " +
             std::to_string(nodes) + " nodes; at most " + std::to_string(format::kMaxCodeLength) +
             " bytes of code fit in one expression";
     return false;
   }
   if (depth > format::kMaxDepth) {
-    error = where + ": output " + std::to_string(outputIndex) + " nests " + std::to_string(depth) +
+    error = where() + ": output " + std::to_string(outputIndex) + " nests " + std::to_string(depth) +
             " deep; the VMs allow at most " + std::to_string(format::kMaxDepth);
     return false;
   }
@@ -201,9 +205,10 @@ bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression
   out.init = o.init;
   for (const ir::InputDecl &in : f.inputs)
     out.inputPlugs.push_back(in.plug);
+  out.code.reserve(size_t(nodes));
   Encoder enc(f, out);
   if (!enc.emit(o.value)) {
-    error = where + ": " + enc.error_;
+    error = where() + ": " + enc.error_;
     out = EncodedExpression();
     return false;
   }
@@ -211,7 +216,7 @@ bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression
   std::string message;
   if (!format::checkCode(out.code, unsigned(out.constants.size()), unsigned(out.inputPlugs.size()),
                          shape, message)) {
-    error = where + ": " + message;
+    error = where() + ": " + message;
     out = EncodedExpression();
     return false;
   }

@@ -136,6 +136,14 @@ bool serializeRig(const std::vector<EncodedExpression> &records, std::vector<uin
     }
   }
 
+  // Room for the whole file, so the byte-by-byte writes never regrow it.
+  size_t estimate = 64 + 4 * plugs.size();
+  for (std::string_view name : plugs)
+    estimate += name.size() + 1;
+  for (const EncodedExpression &e : records)
+    estimate += 16 + 2 * (e.inputPlugs.size() + e.constants.size()) + e.code.size();
+  out.reserve(estimate);
+
   RigFileStats s;
   Writer w(out);
   for (uint8_t m : format::kMagic)

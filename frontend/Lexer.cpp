@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <string_view>
 
 namespace rigc::frontend {
 
@@ -88,7 +89,7 @@ std::string describe(TokenKind kind) {
 namespace {
 
 struct Keyword {
-  const char *spelling;
+  std::string_view spelling; // a view, so matching needs no strlen
   TokenKind kind;
 };
 const Keyword kKeywords[] = {
@@ -137,6 +138,9 @@ public:
 
   std::vector<Token> run() {
     std::vector<Token> tokens;
+    // Tokens average several characters with their spacing; one guess up
+    // front saves most of the regrowth (each regrowth moves every token).
+    tokens.reserve(text_.size() / 4 + 1);
     // A UTF-8 byte order mark is not part of the expression.
     if (text_.substr(0, 3) == "\xEF\xBB\xBF")
       pos_ = 3;
@@ -161,11 +165,14 @@ private:
   const SourceManager &sm_;
   DiagnosticEngine &diag_;
   size_t pos_ = 0;
+  mutable SourceManager::LineHint lineHint_; ///< tokens come in file order
 
   char peek(size_t ahead = 0) const {
     return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0';
   }
-  SourceLoc locAt(size_t i) const { return sm_.locForOffset(src_.fileId, src_.rawOffset(i)); }
+  SourceLoc locAt(size_t i) const {
+    return sm_.locForOffset(src_.fileId, src_.rawOffset(i), lineHint_);
+  }
   unsigned rawLength(size_t begin, size_t end) const {
     size_t a = src_.rawOffset(begin), b = src_.rawOffset(end);
     return b > a ? static_cast<unsigned>(b - a) : 1;
@@ -226,9 +233,8 @@ private:
       return true;
     }
     for (const Keyword &op : kOperators) {
-      std::string_view spelling(op.spelling);
-      if (text_.substr(pos_, spelling.size()) == spelling) {
-        pos_ += spelling.size();
+      if (op.spelling[0] == c && text_.substr(pos_, op.spelling.size()) == op.spelling) {
+        pos_ += op.spelling.size();
         t = make(op.kind, begin);
         return true;
       }

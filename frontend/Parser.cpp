@@ -575,6 +575,7 @@ private:
     e->opLoc = opTok.loc;
     e->length = lhs->length;
     e->depth = 1 + std::max(lhs->depth, rhs->depth);
+    e->operands.reserve(2);
     e->operands.push_back(std::move(lhs));
     e->operands.push_back(std::move(rhs));
     if (e->depth > kMaxTreeDepth) {

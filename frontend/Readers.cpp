@@ -30,9 +30,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <map>
-#include <set>
+#include <unordered_set>
 
 namespace rigc::frontend {
 
@@ -43,15 +42,16 @@ namespace {
 
 /// Calls `fn` on every expression node in source order (operands left to
 /// right, statements in order; an assignment's value before its target).
-void forEachExpr(Stmt &s, const std::function<void(Expr &)> &fn);
+/// (Templates, so the callback is called directly, not through std::function.)
+template <class Fn> void forEachExpr(Stmt &s, const Fn &fn);
 
-void forEachExpr(Expr &e, const std::function<void(Expr &)> &fn) {
+template <class Fn> void forEachExpr(Expr &e, const Fn &fn) {
   fn(e);
   for (ast::ExprPtr &operand : e.operands)
     forEachExpr(*operand, fn);
 }
 
-void forEachExpr(Stmt &s, const std::function<void(Expr &)> &fn) {
+template <class Fn> void forEachExpr(Stmt &s, const Fn &fn) {
   if (s.cond)
     forEachExpr(*s.cond, fn);
   if (s.value)
@@ -65,7 +65,7 @@ void forEachExpr(Stmt &s, const std::function<void(Expr &)> &fn) {
 }
 
 /// Calls `fn` on every statement, in order.
-void forEachStmt(Stmt &s, const std::function<void(Stmt &)> &fn) {
+template <class Fn> void forEachStmt(Stmt &s, const Fn &fn) {
   fn(s);
   if (s.then)
     forEachStmt(*s.then, fn);
@@ -81,7 +81,7 @@ std::string fileStem(const std::string &path) {
 }
 
 /// Makes `name` unique among `taken` with a `_2`, `_3`... suffix.
-std::string uniqueName(std::string name, std::set<std::string> &taken) {
+std::string uniqueName(std::string name, std::unordered_set<std::string> &taken) {
   std::string candidate = name;
   for (unsigned n = 2; taken.count(candidate); ++n)
     candidate = name + "_" + std::to_string(n);
@@ -248,6 +248,8 @@ void decodeAttribute(const std::string &raw, size_t begin, size_t end, std::stri
     const char *name;
     char ch;
   } kNamed[] = {{"lt", '<'}, {"gt", '>'}, {"amp", '&'}, {"quot", '"'}, {"apos", '\''}};
+  decoded.reserve(decoded.size() + (end - begin));
+  offsets.reserve(offsets.size() + (end - begin) + 1);
   size_t pos = begin;
   while (pos < end) {
     size_t start = pos;
@@ -341,7 +343,8 @@ SourceLoc elementLoc(const SourceManager &sm, uint32_t fileId, int line) {
 bool readXmlExpression(const tinyxml2::XMLElement *el, SourceLoc elLoc,
                        const std::vector<RawAttribute> *rawAttrs, uint32_t fileId,
                        const SourceManager &sm, DiagnosticEngine &diag, const std::string &stem,
-                       std::set<std::string> &takenNames, std::vector<ast::Expression> &out) {
+                       std::unordered_set<std::string> &takenNames,
+                       std::vector<ast::Expression> &out) {
   const std::string &text = sm.text(fileId);
   const char *ixp = el->Attribute("ixp");
   if (!ixp) {
@@ -375,7 +378,10 @@ bool readXmlExpression(const tinyxml2::XMLElement *el, SourceLoc elLoc,
   bool ok = parseStatements(src, sm, diag, e.body);
 
   // Plug tables from the i<n> / o<n> attributes.
-  std::set<unsigned> namedInputs, namedOutputs;
+  std::vector<char> namedInputs, namedOutputs; // [index]: has an i<n> / o<n> attribute
+  auto named = [](const std::vector<char> &flags, unsigned index) {
+    return index < flags.size() && flags[index];
+  };
   for (const tinyxml2::XMLAttribute *a = el->FirstAttribute(); a; a = a->Next()) {
     char kind;
     unsigned index;
@@ -391,11 +397,14 @@ bool readXmlExpression(const tinyxml2::XMLElement *el, SourceLoc elLoc,
     if (table.size() <= index)
       table.resize(index + 1);
     table[index] = a->Value();
-    (kind == 'i' ? namedInputs : namedOutputs).insert(index);
+    std::vector<char> &flags = kind == 'i' ? namedInputs : namedOutputs;
+    if (flags.size() <= index)
+      flags.resize(index + 1, 0);
+    flags[index] = 1;
   }
   for (ast::StmtPtr &s : e.body) {
     forEachExpr(*s, [&](Expr &ex) {
-      if (ex.kind == Expr::Kind::Input && !namedInputs.count(ex.index)) {
+      if (ex.kind == Expr::Kind::Input && !named(namedInputs, ex.index)) {
         diag.error(ex.loc, "'.I[" + std::to_string(ex.index) + "]' has no plug: the <expression> "
                            "element has no 'i" + std::to_string(ex.index) + "' attribute",
                    ex.length);
@@ -404,7 +413,7 @@ bool readXmlExpression(const tinyxml2::XMLElement *el, SourceLoc elLoc,
     });
     forEachStmt(*s, [&](Stmt &st) {
       if (st.kind == Stmt::Kind::Assign && st.target == Stmt::Target::Output &&
-          !namedOutputs.count(st.outputIndex)) {
+          !named(namedOutputs, st.outputIndex)) {
         diag.error(st.targetLoc, "'.O[" + std::to_string(st.outputIndex) + "]' has no plug: the "
                                  "<expression> element has no 'o" +
                                      std::to_string(st.outputIndex) + "' attribute",
@@ -465,7 +474,7 @@ bool readXmlBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
   }
   std::vector<size_t> rawTags = findExpressionTags(text);
   size_t nextRawTag = 0;
-  std::set<std::string> takenNames;
+  std::unordered_set<std::string> takenNames;
   std::string stem = fileStem(sm.name(fileId));
   bool ok = true;
   unsigned found = 0;

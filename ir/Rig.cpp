@@ -16,6 +16,8 @@
 #include <functional>
 #include <queue>
 #include <set>
+#include <string_view>
+#include <unordered_map>
 
 namespace rigc::ir {
 
@@ -24,7 +26,7 @@ std::string quoted(const Function &f) { return "'@" + f.name + "'"; }
 
 /// Maps each named output plug to the function writing it; reports plugs
 /// written twice. Returns false on such an error.
-bool collectWriters(const Module &m, std::map<std::string, size_t> &writer,
+bool collectWriters(const Module &m, std::unordered_map<std::string_view, size_t> &writer,
                     DiagnosticEngine &diag) {
   bool ok = true;
   for (size_t fi = 0; fi < m.functions.size(); ++fi) {
@@ -50,7 +52,9 @@ bool collectWriters(const Module &m, std::map<std::string, size_t> &writer,
 
 bool orderByDependency(const Module &m, std::vector<size_t> &order, DiagnosticEngine &diag) {
   order.clear();
-  std::map<std::string, size_t> writer;
+  // Keys view the module's plug strings, which outlive this call.
+  std::unordered_map<std::string_view, size_t> writer;
+  writer.reserve(m.functions.size() * 2);
   if (!collectWriters(m, writer, diag))
     return false;
   const size_t n = m.functions.size();

@@ -14,7 +14,8 @@
 //===----------------------------------------------------------------------===//
 #include "ir/Verifier.h"
 
-#include <map>
+#include <string_view>
+#include <unordered_map>
 
 namespace rigc::ir {
 
@@ -28,12 +29,13 @@ struct Problem {
 /// Collects every rule violation of `f`, each naming the function and value.
 static std::vector<Problem> check(const Function &f) {
   std::vector<Problem> problems;
-  const std::string where = "in '@" + f.name + "': ";
+  // Messages are built only for a problem: a valid function costs no strings.
+  auto where = [&f] { return "in '@" + f.name + "': "; };
   for (size_t v = 0; v < f.body.size(); ++v) {
     const Instr &in = f.body[v];
-    std::string value = "%" + std::to_string(v);
     auto fail = [&](const std::string &what) {
-      problems.push_back({in.loc.valid() ? in.loc : f.loc, where + value + " " + what});
+      problems.push_back(
+          {in.loc.valid() ? in.loc : f.loc, where() + "%" + std::to_string(v) + " " + what});
     };
     if (static_cast<unsigned>(in.op) >= kNumOps) {
       fail("has an invalid op (" + std::to_string(static_cast<unsigned>(in.op)) + ")");
@@ -61,11 +63,11 @@ static std::vector<Problem> check(const Function &f) {
   }
   for (size_t k = 0; k < f.outputs.size(); ++k) {
     ValueId v = f.outputs[k].value;
-    std::string output = "output " + std::to_string(k);
+    auto output = [k] { return "output " + std::to_string(k); };
     if (v == kNoValue)
-      problems.push_back({f.loc, where + output + " has no value"});
+      problems.push_back({f.loc, where() + output() + " has no value"});
     else if (v >= f.body.size())
-      problems.push_back({f.loc, where + output + " refers to %" + std::to_string(v) +
+      problems.push_back({f.loc, where() + output() + " refers to %" + std::to_string(v) +
                                      ", which is not defined (the body has " +
                                      std::to_string(f.body.size()) + " values)"});
   }
@@ -82,7 +84,8 @@ bool verify(const Function &f, std::string &error) {
 
 bool verify(const Module &m, DiagnosticEngine &diag) {
   bool ok = true;
-  std::map<std::string, const Function *> seen;
+  std::unordered_map<std::string_view, const Function *> seen; // views of the names in `m`
+  seen.reserve(m.functions.size());
   for (const Function &f : m.functions) {
     for (const Problem &p : check(f)) {
       diag.error(p.loc, p.message);

@@ -32,6 +32,7 @@
 #include "passes/Pass.h"
 #include "passes/Rewriter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -87,7 +88,8 @@ private:
 
   void collect(ValueId v, double scale, bool isRoot, Linear &lin, const Rewriter &rw,
                std::vector<ValueId> &tree) const;
-  unsigned fusedCost(const ir::Function &f, const std::vector<ValueId> &tree) const;
+  template <class InstrAt>
+  unsigned fusedCost(const InstrAt &at, const std::vector<ValueId> &tree) const;
   bool sameShape(ValueId oldId, ValueId newId, const Rewriter &rw) const;
   ValueId build(const Linear &lin, Rewriter &rw, SourceLoc loc) const;
 };
@@ -130,19 +132,23 @@ void AffineCanonicalize::collect(ValueId v, double s, bool isRoot, Linear &lin,
 
 /// Instructions after fuse-madd: one per op, less one per add/sub that can
 /// absorb a mul of the same tree.
-unsigned AffineCanonicalize::fusedCost(const ir::Function &f, const std::vector<ValueId> &tree) const {
-  std::vector<char> inTree(f.body.size(), 0);
-  for (ValueId v : tree)
-    inTree[v] = 1;
+/// `at(id)` is the instruction of a value of the function the tree is in.
+template <class InstrAt>
+unsigned AffineCanonicalize::fusedCost(const InstrAt &at, const std::vector<ValueId> &tree) const {
+  // A tree is a handful of values: a sorted copy answers "in the tree?"
+  // without a flag per value of the function.
+  std::vector<ValueId> sorted(tree);
+  std::sort(sorted.begin(), sorted.end());
+  auto inTree = [&](ValueId v) { return std::binary_search(sorted.begin(), sorted.end(), v); };
   unsigned cost = 0;
   for (ValueId v : tree) {
-    const ir::Instr &in = f.at(v);
+    const ir::Instr &in = at(v);
     if (in.op == Op::Const || in.op == Op::Input)
       continue; // the canonical tree's fresh constants cost nothing
     ++cost;
     if (in.op == Op::Add || in.op == Op::Sub)
       for (ValueId o : in.operands)
-        if (inTree[o] && f.at(o).op == Op::Mul) {
+        if (inTree(o) && at(o).op == Op::Mul) {
           --cost;
           break;
         }
@@ -224,7 +230,8 @@ bool AffineCanonicalize::run(ir::Function &f, PassContext &) {
     std::vector<ValueId> newTree;
     for (size_t id = mark; id < rw.size(); ++id)
       newTree.push_back(static_cast<ValueId>(id));
-    unsigned before = fusedCost(f, oldTree), after = fusedCost(rw.newFunction(), newTree);
+    unsigned before = fusedCost([&](ValueId id) -> const ir::Instr & { return f.at(id); }, oldTree),
+             after = fusedCost([&](ValueId id) -> const ir::Instr & { return rw.at(id); }, newTree);
     bool reordered = !sameShape(v, root, rw);
     if (after > before || (after == before && !reordered)) {
       rw.truncate(mark);

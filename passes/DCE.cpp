@@ -29,12 +29,15 @@ public:
         ++dropped;
         continue;
       }
-      rw.define(v, rw.emit(rw.mapped(v)));
+      if (rw.sharesOldPrefix() && v == rw.size())
+        rw.define(v, v); // nothing dropped yet: it stays where it is
+      else
+        rw.define(v, rw.emit(rw.mapped(v)));
     }
     if (dropped == 0)
       return false;
     removed += dropped;
-    f = rw.finish();
+    rw.finishInPlace(f);
     return true;
   }
 

@@ -14,7 +14,7 @@
 #include "passes/Rewriter.h"
 
 #include <cstring>
-#include <map>
+#include <unordered_map>
 
 namespace rigc::passes {
 namespace {
@@ -25,7 +25,7 @@ using ir::ValueId;
 class DedupConstants final : public Pass {
 public:
   bool run(ir::Function &f, PassContext &) override {
-    std::map<uint32_t, ValueId> byBits;
+    std::unordered_map<uint32_t, ValueId> byBits;
     return rewriteBottomUp(f, [&](Rewriter &rw, const ir::Instr &in) -> ValueId {
       if (in.op != Op::Const)
         return ir::kNoValue;

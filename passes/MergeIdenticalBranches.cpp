@@ -33,7 +33,7 @@ public:
     std::optional<StructuralEquality> equal;
     return rewriteBottomUp(f, [&](Rewriter &rw, const ir::Instr &in) -> ValueId {
       if (!equal)
-        equal.emplace(rw.newFunction());
+        equal.emplace(rw);
       if (in.op != Op::Select)
         return ir::kNoValue;
       ValueId cond = in.operands[0], whenTrue = in.operands[1], whenFalse = in.operands[2];

@@ -59,16 +59,20 @@ private:
         ++negationsCancelled;
         return negated(rw, x);
       }
-      const ir::Instr inner = rw.at(x); // a copy: emitting below may reallocate
-      if ((inner.op == Op::Mul || inner.op == Op::Div) && rw.constantOf(inner.operands[1])) {
+      const Op innerOp = rw.at(x).op;
+      if (innerOp != Op::Mul && innerOp != Op::Div)
+        return ir::kNoValue;
+      // Copies of the operands: emitting below may reallocate the body.
+      const ValueId a = rw.at(x).operands[0], b = rw.at(x).operands[1];
+      if (rw.constantOf(b)) {
         ++negationsCancelled;
-        ValueId k = negatedConstant(rw, inner.operands[1], in.loc);
-        return rw.op(inner.op, {inner.operands[0], k}, in.loc);
+        ValueId k = negatedConstant(rw, b, in.loc);
+        return rw.op(innerOp, {a, k}, in.loc);
       }
-      if (inner.op == Op::Mul && rw.constantOf(inner.operands[0])) {
+      if (innerOp == Op::Mul && rw.constantOf(a)) {
         ++negationsCancelled;
-        ValueId k = negatedConstant(rw, inner.operands[0], in.loc);
-        return rw.op(Op::Mul, {k, inner.operands[1]}, in.loc);
+        ValueId k = negatedConstant(rw, a, in.loc);
+        return rw.op(Op::Mul, {k, b}, in.loc);
       }
       return ir::kNoValue;
     }

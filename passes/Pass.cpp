@@ -21,7 +21,9 @@ const char *spelling(FpContract c) {
 }
 
 void PassContext::warn(SourceLoc loc, const std::string &message) {
-  if (diag_)
+  if (deferred_)
+    deferred_->push_back({loc, message});
+  else if (diag_)
     diag_->warning(loc, message);
 }
 

@@ -63,12 +63,22 @@ public:
   bool failed() const { return failed_; }
   const std::string &failure() const { return failure_; }
 
+  /// A warning held back by deferWarnings().
+  struct DeferredWarning {
+    SourceLoc loc;
+    std::string message;
+  };
+  /// From now on warn() appends to `sink` instead of reporting, so that the
+  /// pass manager can report them in the order a pass-by-pass run would.
+  void deferWarnings(std::vector<DeferredWarning> *sink) { deferred_ = sink; }
+
 private:
   DiagnosticEngine *diag_;
   std::ostream *dumps_;
   PassOptions options_;
   bool failed_ = false;
   std::string failure_;
+  std::vector<DeferredWarning> *deferred_ = nullptr;
 };
 
 class Pass {
@@ -106,6 +116,13 @@ public:
   /// Runs over every function; print and verify override it to act on the
   /// whole module at once.
   virtual bool runOnModule(ir::Module &m, PassContext &ctx);
+  /// True when run(f) reads and writes only `f` (and the pass's own
+  /// statistics), never fails the context, and reports only through
+  /// PassContext::warn, and runOnModule is the default: then running a
+  /// pipeline of such passes one function at a time, every pass on one
+  /// function before the next, gives the same module and statistics as
+  /// running pass by pass. Print and verify act on the whole module.
+  virtual bool isFunctionLocal() const { return true; }
   virtual FpContract contract() const { return FpContract::Exact; }
   /// Whether the pass has an exact subset it restricts itself to under
   /// --strict-fp; the pipelines leave out passes for which this is false.

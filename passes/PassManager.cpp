@@ -123,7 +123,49 @@ std::string twoDigits(size_t n) {
 
 } // namespace
 
+bool PassManager::canRunFunctionAtATime() const {
+  if (!instr_.printBefore.empty() || !instr_.printAfter.empty() || instr_.printBeforeAll ||
+      instr_.printAfterAll || instr_.printChanged || instr_.verifyEach ||
+      instr_.debugPassManager || instr_.timePasses || !instr_.dumpDir.empty())
+    return false;
+  for (const auto &pass : passes_)
+    if (!pass->isFunctionLocal())
+      return false;
+  return true;
+}
+
+bool PassManager::runFunctionAtATime(ir::Module &m, DiagnosticEngine &diag, std::ostream &dumps) {
+  seconds_.assign(passes_.size(), 0.0);
+  // One context per pass, holding its warnings back: a pass-by-pass run
+  // reports all of one pass's warnings (in function order) before the next's.
+  std::vector<std::vector<PassContext::DeferredWarning>> warnings(passes_.size());
+  std::vector<PassContext> contexts;
+  contexts.reserve(passes_.size());
+  for (size_t i = 0; i < passes_.size(); ++i) {
+    contexts.emplace_back(&diag, &dumps, options_);
+    contexts.back().deferWarnings(&warnings[i]);
+  }
+  for (ir::Function &f : m.functions)
+    for (size_t i = 0; i < passes_.size(); ++i)
+      passes_[i]->run(f, contexts[i]);
+  for (const auto &list : warnings)
+    for (const PassContext::DeferredWarning &w : list)
+      diag.warning(w.loc, w.message);
+  bool ok = true;
+  for (size_t i = 0; i < passes_.size() && ok; ++i)
+    if (contexts[i].failed()) { // not expected of a function-local pass
+      diag.errorInFile("", "pass '" + std::string(passes_[i]->name()) + "' failed: " +
+                               contexts[i].failure());
+      ok = false;
+    }
+  if (instr_.stats)
+    printStatistics(dumps);
+  return ok;
+}
+
 bool PassManager::run(ir::Module &m, DiagnosticEngine &diag, std::ostream &dumps) {
+  if (canRunFunctionAtATime())
+    return runFunctionAtATime(m, diag, dumps);
   PassContext ctx(&diag, &dumps, options_);
   seconds_.assign(passes_.size(), 0.0);
   auto dump = [this](std::ostream &os, const std::string &banner, const ir::Module &mod) {

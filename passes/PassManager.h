@@ -78,6 +78,16 @@ public:
   void printStatistics(std::ostream &os) const;
 
 private:
+  /// Whether run() may take every pass over one function before the next
+  /// function: all passes are function-local and nothing is watched between
+  /// passes (dumps, timing, --verify-each, --debug-pass-manager).
+  bool canRunFunctionAtATime() const;
+  /// That order: each function stays in cache for the whole pipeline, so
+  /// the time grows linearly with the rig. The result, the statistics and
+  /// the warnings (reported afterwards, pass by pass) are those of the
+  /// pass-by-pass run.
+  bool runFunctionAtATime(ir::Module &m, DiagnosticEngine &diag, std::ostream &dumps);
+
   PassOptions options_;
   Instrumentation instr_;
   std::vector<std::unique_ptr<Pass>> passes_;

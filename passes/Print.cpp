@@ -24,6 +24,7 @@ public:
     ir::print(m, ctx.dumps());
     return false;
   }
+  bool isFunctionLocal() const override { return false; }
 };
 
 } // namespace

@@ -14,27 +14,45 @@
 
 #include <algorithm>
 #include <cstring>
-#include <map>
 #include <optional>
+#include <unordered_map>
 #include <utility>
 
 namespace rigc::passes {
 
 class Rewriter {
 public:
+  // Only the body is rebuilt: the name, plug tables and source text are
+  // taken from the old function when the rewrite finishes, so a rewrite that
+  // changes nothing copies no strings.
+  //
+  // The new body begins with the longest prefix of the old one that the
+  // rewrite kept as it was (every value up to the first change kept its id
+  // and instruction). That prefix is never copied: at() reads it from the
+  // old body, only the instructions after it are stored, and finishInPlace()
+  // cuts the old body to the prefix and appends them. A rewrite that changes
+  // nothing allocates no instructions, and one that changes a value near the
+  // end copies only what follows it.
   explicit Rewriter(const ir::Function &old) : old_(old), builder_(out_) {
-    out_.name = old.name;
-    out_.inputs = old.inputs;
-    out_.outputs = old.outputs;
-    out_.loc = old.loc;
-    out_.source = old.source;
     map_.assign(old.body.size(), ir::kNoValue);
   }
 
   const ir::Function &oldFunction() const { return old_; }
-  /// The function being built; operand ids of `mapped()` refer to it.
-  const ir::Function &newFunction() const { return out_; }
-  const ir::Instr &at(ir::ValueId newId) const { return out_.body[newId]; }
+  /// The function being built; operand ids of `mapped()` refer to it. Only
+  /// its body is filled in until finish(). This copies the kept prefix:
+  /// prefer at() and size().
+  const ir::Function &newFunction() {
+    materialize();
+    return out_;
+  }
+  const ir::Instr &at(ir::ValueId newId) const {
+    if (materialized_)
+      return out_.body[newId];
+    return newId < prefix_ ? old_.body[newId] : out_.body[newId - prefix_];
+  }
+  /// True while every value defined so far is the old instruction at its
+  /// old id (so the mapped form of the next old instruction is itself).
+  bool sharesOldPrefix() const { return prefixOpen_; }
 
   /// The old instruction `v` with its operands replaced by their new ids.
   ir::Instr mapped(ir::ValueId v) const {
@@ -43,27 +61,44 @@ public:
       o = map_[o];
     return in;
   }
-  void define(ir::ValueId oldId, ir::ValueId newId) { map_[oldId] = newId; }
+  void define(ir::ValueId oldId, ir::ValueId newId) {
+    if (prefixOpen_ && oldId == prefix_ && newId == prefix_ && out_.body.empty())
+      ++prefix_; // the old instruction itself, at its old id
+    else
+      prefixOpen_ = false;
+    map_[oldId] = newId;
+  }
   ir::ValueId lookup(ir::ValueId oldId) const { return map_[oldId]; }
-  size_t size() const { return out_.body.size(); }
+  size_t size() const { return (materialized_ ? 0 : prefix_) + out_.body.size(); }
   /// The old id rewriteBottomUp is visiting.
   ir::ValueId current() const { return current_; }
   void setCurrent(ir::ValueId oldId) { current_ = oldId; }
   /// Drops instructions emitted after `size` (a rewrite that was abandoned).
-  void truncate(size_t size) { out_.body.resize(size); }
+  void truncate(size_t size) {
+    if (!materialized_ && size < prefix_)
+      materialize();
+    out_.body.resize(size - (materialized_ ? 0 : prefix_));
+  }
 
   ir::ValueId emit(ir::Instr in) {
+    reserveBody();
     out_.body.push_back(std::move(in));
-    return static_cast<ir::ValueId>(out_.body.size() - 1);
+    return lastId();
   }
-  ir::ValueId constant(float v, SourceLoc loc = {}) { return builder_.constant(v, loc); }
+  ir::ValueId constant(float v, SourceLoc loc = {}) {
+    reserveBody();
+    builder_.constant(v, loc);
+    return lastId();
+  }
   ir::ValueId op(ir::Op op, std::vector<ir::ValueId> operands, SourceLoc loc = {}) {
-    return builder_.op(op, std::move(operands), loc);
+    reserveBody();
+    builder_.op(op, std::move(operands), loc);
+    return lastId();
   }
 
   /// The constant a new value holds, if it is a const instruction.
   std::optional<float> constantOf(ir::ValueId newId) const {
-    const ir::Instr &in = out_.body[newId];
+    const ir::Instr &in = at(newId);
     if (in.op != ir::Op::Const)
       return std::nullopt;
     return in.imm;
@@ -76,18 +111,63 @@ public:
 
   /// Maps the outputs and returns the rebuilt function.
   ir::Function finish() {
+    materialize();
+    out_.name = old_.name;
+    out_.inputs = old_.inputs;
+    out_.outputs = old_.outputs;
+    out_.loc = old_.loc;
+    out_.source = old_.source;
     for (ir::OutputDecl &o : out_.outputs)
       if (o.value != ir::kNoValue)
         o.value = map_[o.value];
     return std::move(out_);
   }
+  /// finish() for the usual case that the old function is `f` itself: keeps
+  /// the prefix in place, moves what follows it in, and maps the outputs.
+  void finishInPlace(ir::Function &f) {
+    if (materialized_) {
+      f.body = std::move(out_.body);
+    } else {
+      f.body.resize(prefix_);
+      f.body.reserve(prefix_ + out_.body.size());
+      for (ir::Instr &in : out_.body)
+        f.body.push_back(std::move(in));
+    }
+    for (ir::OutputDecl &o : f.outputs)
+      if (o.value != ir::kNoValue)
+        o.value = map_[o.value];
+  }
 
 private:
+  ir::ValueId lastId() const { return static_cast<ir::ValueId>(size() - 1); }
+  /// Room for the rest of the body up front, so that references from at()
+  /// stay valid while a pattern emits a few values.
+  void reserveBody() {
+    if (out_.body.capacity() == 0)
+      out_.body.reserve(old_.body.size() - std::min(old_.body.size(), prefix_) + 8);
+  }
+  /// Copies the kept prefix into the new body, which then holds all of it.
+  void materialize() {
+    if (materialized_)
+      return;
+    materialized_ = true;
+    prefixOpen_ = false;
+    std::vector<ir::Instr> body;
+    body.reserve(std::max(old_.body.size(), prefix_ + out_.body.size()));
+    body.assign(old_.body.begin(), old_.body.begin() + prefix_);
+    for (ir::Instr &in : out_.body)
+      body.push_back(std::move(in));
+    out_.body = std::move(body);
+  }
+
   const ir::Function &old_;
-  ir::Function out_;
+  ir::Function out_; ///< until materialized, its body holds what follows the prefix
   ir::FunctionBuilder builder_;
   std::vector<ir::ValueId> map_;
   ir::ValueId current_ = ir::kNoValue;
+  size_t prefix_ = 0;        ///< old values kept in place at the start of the new body
+  bool prefixOpen_ = true;   ///< no value has changed yet: the prefix still grows
+  bool materialized_ = false;
 };
 
 /// The common driver: walks `f` in body order, offers each instruction (with
@@ -99,6 +179,20 @@ template <class RewriteFn> bool rewriteBottomUp(ir::Function &f, RewriteFn &&rew
   bool changed = false;
   for (ir::ValueId v = 0; v < f.body.size(); ++v) {
     rw.setCurrent(v);
+    if (rw.sharesOldPrefix()) {
+      // Every earlier value kept its id, so the mapped instruction is the
+      // old one itself: offer it without a copy.
+      const ir::Instr &in = f.body[v];
+      ir::ValueId out = rewrite(rw, in);
+      if (out != ir::kNoValue)
+        changed = true;
+      else if (rw.sharesOldPrefix() && rw.size() == v)
+        out = v; // kept, still in place
+      else
+        out = rw.emit(in); // after what the rewrite emitted and kept
+      rw.define(v, out);
+      continue;
+    }
     ir::Instr in = rw.mapped(v);
     ir::ValueId out = rewrite(rw, static_cast<const ir::Instr &>(in));
     if (out == ir::kNoValue)
@@ -108,7 +202,7 @@ template <class RewriteFn> bool rewriteBottomUp(ir::Function &f, RewriteFn &&rew
     rw.define(v, out);
   }
   if (changed)
-    f = rw.finish();
+    rw.finishInPlace(f);
   return changed;
 }
 
@@ -117,16 +211,20 @@ template <class RewriteFn> bool rewriteBottomUp(ir::Function &f, RewriteFn &&rew
 /// time proportional to the pairs visited rather than the paths through them.
 class StructuralEquality {
 public:
-  explicit StructuralEquality(const ir::Function &f) : f_(f) {}
+  explicit StructuralEquality(const ir::Function &f) : f_(&f) {}
+  /// Over the body a Rewriter is building (which only grows, and whose
+  /// instructions never change once there).
+  explicit StructuralEquality(const Rewriter &rw) : rw_(&rw) {}
 
   bool operator()(ir::ValueId a, ir::ValueId b) {
     if (a == b)
       return true;
-    auto key = std::minmax(a, b);
+    auto [low, high] = std::minmax(a, b);
+    const uint64_t key = uint64_t(low) << 32 | high;
     auto it = memo_.find(key);
     if (it != memo_.end())
       return it->second;
-    const ir::Instr &x = f_.body[a], &y = f_.body[b];
+    const ir::Instr &x = instr(a), &y = instr(b);
     bool equal = x.op == y.op && x.operands.size() == y.operands.size();
     if (equal && x.op == ir::Op::Const)
       equal = std::memcmp(&x.imm, &y.imm, sizeof(float)) == 0;
@@ -139,8 +237,11 @@ public:
   }
 
 private:
-  const ir::Function &f_;
-  std::map<std::pair<ir::ValueId, ir::ValueId>, bool> memo_;
+  const ir::Instr &instr(ir::ValueId v) const { return f_ ? f_->body[v] : rw_->at(v); }
+
+  const ir::Function *f_ = nullptr;
+  const Rewriter *rw_ = nullptr;
+  std::unordered_map<uint64_t, bool> memo_; ///< (low id << 32 | high id) -> equal
 };
 
 /// Use counts of the values the outputs reach (dead users do not count).

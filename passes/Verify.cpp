@@ -28,6 +28,7 @@ public:
     }
     return Pass::runOnModule(m, ctx);
   }
+  bool isFunctionLocal() const override { return false; }
 };
 
 } // namespace

@@ -102,6 +102,30 @@ SourceLoc SourceManager::locForOffset(uint32_t fileId, size_t offset) const {
   return SourceLoc{fileId, static_cast<uint32_t>(line), static_cast<uint32_t>(column)};
 }
 
+SourceLoc SourceManager::locForOffset(uint32_t fileId, size_t offset, LineHint &hint) const {
+  if (fileId == 0 || fileId > buffers_.size())
+    return {};
+  const Buffer &b = buffers_[fileId - 1];
+  offset = std::min(offset, b.text.size());
+  if (hint.fileId == fileId && hint.line != 0 && hint.line <= b.lineStarts.size() &&
+      b.lineStarts[hint.line - 1] <= offset) {
+    // The last line start not after `offset`, a few steps on from the hint.
+    size_t line = hint.line;
+    for (unsigned step = 0; step < 8; ++step) {
+      if (line == b.lineStarts.size() || b.lineStarts[line] > offset) {
+        hint.line = line;
+        size_t column = offset - b.lineStarts[line - 1] + 1;
+        return SourceLoc{fileId, static_cast<uint32_t>(line), static_cast<uint32_t>(column)};
+      }
+      ++line;
+    }
+  }
+  SourceLoc loc = locForOffset(fileId, offset);
+  hint.fileId = fileId;
+  hint.line = loc.line;
+  return loc;
+}
+
 static const char *severityName(Severity s) {
   switch (s) {
   case Severity::Error: return "error";

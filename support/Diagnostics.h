@@ -46,6 +46,15 @@ public:
   /// The line:column of a byte offset into buffer `fileId` (columns count
   /// bytes, 1-based). Offsets past the end map to the end of the buffer.
   SourceLoc locForOffset(uint32_t fileId, size_t offset) const;
+  /// The line a previous locForOffset call found, for a caller that asks
+  /// about offsets in increasing order (a lexer): the next answer is then
+  /// usually found by stepping a line or two instead of a binary search.
+  struct LineHint {
+    uint32_t fileId = 0;
+    size_t line = 0; ///< 1-based; 0 when none
+  };
+  /// locForOffset, the same answer, starting from `hint` and updating it.
+  SourceLoc locForOffset(uint32_t fileId, size_t offset, LineHint &hint) const;
 
 private:
   struct Buffer {
