@@ -340,5 +340,9 @@ void runThreadPool(benchmark::State &state, int batch) {
 }
 void BM_Job_ThreadPool(benchmark::State &state) { runThreadPool(state, kBatch); }
 BENCHMARK(BM_Job_ThreadPool)->Arg(1)->Arg(2)->UseRealTime()->MeasureProcessCPUTime();
+// Growth: 1, 10 and 100 characters' jobs per batch on one thread; per_character
+// should stay flat (each job is independent; only the caches fill up).
+void BM_Job_Growth(benchmark::State &state) { runThreadPool(state, static_cast<int>(state.range(1))); }
+BENCHMARK(BM_Job_Growth)->Args({1, 1})->Args({1, 10})->Args({1, 100})->UseRealTime()->MeasureProcessCPUTime();
 
 } // namespace

@@ -273,6 +273,8 @@ void runFast(benchmark::State &state, const std::string &name) {
     benchmark::ClobberMemory();
   }
   state.counters["allocs/iter"] = allocations.perIteration(state);
+  state.counters["dispatches"] = r.fast.instructionCount();
+  state.counters["grouped"] = r.fast.groupedExpressionCount();
   addCounters(state, r, 1);
 }
 

@@ -14,7 +14,9 @@
 // --strict-fp. At each level the optimized IR must verify, and when it fits
 // the bytecode format it is written as a .rigb (backend::writeRigFile, which
 // itself reloads it through the runtime verifier), loaded with
-// rigc::Program::load, and both VMs must give the interpreter's bits on every
+// rigc::Program::load, and both VMs, the load-time translation
+// (rigc::FastProgram, scalar) and its batch kernel at every width the machine
+// has (every lane the same inputs) must give the interpreter's bits on every
 // output (any NaN equals any NaN). Across levels, per the numeric contract
 // of docs/passes.md:
 //  - --strict-fp pipelines are exact: the same bits as -O0 on every input,
@@ -41,6 +43,7 @@
 #include "ir/Printer.h"
 #include "ir/Verifier.h"
 #include "passes/PassManager.h"
+#include "rigc/FastProgram.h"
 #include "rigc/Program.h"
 #include "test/support/RandomExpr.h"
 #include "test/support/RunPipeline.h"
@@ -149,8 +152,27 @@ void checkVms(const ir::Module &m, const std::vector<float> &inputs,
       recursive[plug] = inputs[n];
   }
   std::vector<float> iterative = recursive;
+  const FastProgram fast(p);
+  std::vector<float> frame(fast.frameSize());
+  fast.initializeFrame(frame);
+  for (uint32_t plug = 0; plug < p.plugCount(); ++plug)
+    if (!p.isOutput(plug))
+      frame[plug] = recursive[plug];
+  std::vector<std::vector<float>> blocks;
+  for (unsigned width : {4u, 8u}) {
+    if (!FastProgram::supportsBatchWidth(width))
+      continue;
+    std::vector<float> block(size_t(p.plugCount()) * width);
+    fast.initializeBlock(block, width);
+    for (uint32_t plug = 0; plug < p.plugCount(); ++plug)
+      if (!p.isOutput(plug))
+        std::fill_n(block.begin() + size_t(plug) * width, width, recursive[plug]);
+    fast.evaluateBlock(block, width);
+    blocks.push_back(std::move(block));
+  }
   p.evaluateRecursive(recursive);
   p.evaluateIterative(iterative);
+  fast.evaluate(frame);
   for (unsigned k = 0; k < f.outputs.size(); ++k) {
     uint32_t plug = p.findPlug(backend::outputPlugName(f, k));
     FUZZ_CHECK(plug != Program::kNoPlug, "%s\noutput %u has no plug", what.c_str(), k);
@@ -158,6 +180,15 @@ void checkVms(const ir::Module &m, const std::vector<float> &inputs,
                what.c_str(), k, double(expected[k]), double(recursive[plug]));
     FUZZ_CHECK(sameBits(expected[k], iterative[plug]), "%s\noutput %u: interpreter %a, iterative VM %a",
                what.c_str(), k, double(expected[k]), double(iterative[plug]));
+    FUZZ_CHECK(sameBits(expected[k], frame[plug]), "%s\noutput %u: interpreter %a, FastProgram %a",
+               what.c_str(), k, double(expected[k]), double(frame[plug]));
+    for (const std::vector<float> &block : blocks) {
+      const size_t width = block.size() / p.plugCount();
+      for (size_t lane = 0; lane < width; ++lane)
+        FUZZ_CHECK(sameBits(expected[k], block[plug * width + lane]),
+                   "%s\noutput %u: interpreter %a, batch width %zu lane %zu: %a", what.c_str(), k,
+                   double(expected[k]), width, lane, double(block[plug * width + lane]));
+    }
   }
 }
 

@@ -24,7 +24,8 @@ ninja -C "$build" -j2 "${targets[@]}" >/dev/null
 # Which sources each target is about (the libraries it drives).
 sources_of() {
   case "$1" in
-    fuzz_expr|fuzz_xml) echo "frontend support" ;;
+    fuzz_expr) echo "frontend/Lexer.cpp frontend/Parser.cpp frontend/Lower.cpp support" ;;
+    fuzz_xml) echo "frontend/Readers.cpp frontend/Lexer.cpp frontend/Parser.cpp frontend/Lower.cpp support" ;;
     fuzz_maya) echo "frontend/MayaAscii.cpp frontend/Lexer.cpp frontend/Parser.cpp frontend/Lower.cpp support" ;;
     fuzz_ir) echo "ir/Parser.cpp ir/Printer.cpp ir/Verifier.cpp" ;;
     fuzz_rigb) echo "runtime/src/Program.cpp runtime/src/CheckCode.cpp runtime/src/Evaluate.cpp runtime/src/FastProgram.cpp" ;;

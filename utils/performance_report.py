@@ -157,6 +157,11 @@ def main():
             e = get(name)
             if e:
                 w(f"| {label} | {fmt_ns(ns(e))} | {e.get('allocs/iter', 0):.0f} |")
+        for n in (1, 10, 100):
+            e = get(f"BM_Job_Growth/1/{n}/process_time/real_time")
+            if e:
+                w(f"| {n} character{'s' if n > 1 else ''} per batch, one thread (wall time) | "
+                  f"{fmt_ns(e['per_character'] * 1e9)} | {e.get('allocs/iter', 0):.0f} |")
         for threads in (1, 2):
             e = get(f"BM_Job_ThreadPool/{threads}/process_time/real_time")
             if e:
