@@ -1,20 +1,21 @@
 //===- ThreadPool.cpp - workers woken per batch, work taken from a counter ===//
 //
-// A batch publishes (task, ctx, count) under the mutex and bumps the
-// generation; each worker that sees a new generation takes indices from the
-// atomic counter until it runs past `count`, then reports itself idle. The
-// caller drains too, then waits until every worker has left the batch, so
-// the task and its context outlive every call.
+// A batch publishes (task, ctx) and one range of indices per thread under the
+// mutex and bumps the generation; each worker that sees a new generation takes
+// indices from its own range's counter, then from the other ranges', until
+// all are past their ends, then reports itself idle. The caller drains too
+// (range 0 first), then waits until every worker has left the batch, so the
+// task and its context outlive every call.
 //
 //===----------------------------------------------------------------------===//
 #include "rigc/ThreadPool.h"
 
 namespace rigc {
 
-ThreadPool::ThreadPool(unsigned workers) {
+ThreadPool::ThreadPool(unsigned workers) : ranges_(new Range[workers + 1]) {
   threads_.reserve(workers);
   for (unsigned i = 0; i < workers; ++i)
-    threads_.emplace_back([this] { workerLoop(); });
+    threads_.emplace_back([this, i] { workerLoop(i + 1); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -27,10 +28,14 @@ ThreadPool::~ThreadPool() {
     t.join();
 }
 
-void ThreadPool::drain() {
-  for (size_t i = next_.fetch_add(1, std::memory_order_relaxed); i < count_;
-       i = next_.fetch_add(1, std::memory_order_relaxed))
-    task_(ctx_, i);
+void ThreadPool::drain(unsigned slot) {
+  const unsigned ranges = workerCount() + 1;
+  for (unsigned k = 0; k < ranges; ++k) {
+    Range &r = ranges_[(slot + k) % ranges];
+    for (size_t i = r.next.fetch_add(1, std::memory_order_relaxed); i < r.end;
+         i = r.next.fetch_add(1, std::memory_order_relaxed))
+      task_(ctx_, i);
+  }
 }
 
 void ThreadPool::run(size_t n, Task task, void *ctx) {
@@ -40,18 +45,21 @@ void ThreadPool::run(size_t n, Task task, void *ctx) {
     std::lock_guard<std::mutex> lock(mutex_);
     task_ = task;
     ctx_ = ctx;
-    count_ = n;
-    next_.store(0, std::memory_order_relaxed);
+    const size_t ranges = threads_.size() + 1;
+    for (size_t k = 0; k < ranges; ++k) {
+      ranges_[k].next.store(k * n / ranges, std::memory_order_relaxed);
+      ranges_[k].end = (k + 1) * n / ranges;
+    }
     busy_ = static_cast<unsigned>(threads_.size());
     ++generation_;
   }
   wake_.notify_all();
-  drain();
+  drain(0);
   std::unique_lock<std::mutex> lock(mutex_);
   finished_.wait(lock, [this] { return busy_ == 0; });
 }
 
-void ThreadPool::workerLoop() {
+void ThreadPool::workerLoop(unsigned slot) {
   uint64_t seen = 0;
   for (;;) {
     {
@@ -61,7 +69,7 @@ void ThreadPool::workerLoop() {
         return;
       seen = generation_;
     }
-    drain();
+    drain(slot);
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (--busy_ == 0)

@@ -1,10 +1,14 @@
 //===- ThreadPool.h - a fixed set of worker threads for batches of pose jobs ===//
 //
 // parallelFor(n, fn) calls fn(i) once for every i < n, spread over the
-// workers and the calling thread, and returns when all calls are done. Work
-// is handed out through one atomic counter, so a call never waits on a lock;
-// the mutex and condition variable only wake the workers at the start of a
-// batch and signal its end. One batch runs at a time per pool.
+// workers and the calling thread, and returns when all calls are done. Each
+// thread owns an equal contiguous range of indices, taken through its own
+// atomic counter, and helps the others' ranges once its own is done. So with
+// the same n every frame a character is evaluated by the same thread (its
+// buffers stay in that core's cache) unless a thread falls behind, and a call
+// never waits on a lock; the mutex and condition variable only wake the
+// workers at the start of a batch and signal its end. One batch runs at a
+// time per pool.
 //
 //===----------------------------------------------------------------------===//
 #pragma once
@@ -12,6 +16,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -36,8 +41,15 @@ public:
 private:
   using Task = void (*)(void *, size_t);
   void run(size_t n, Task task, void *ctx);
-  void workerLoop();
-  void drain();
+  void workerLoop(unsigned slot);
+  void drain(unsigned slot);
+
+  /// One thread's range of the current batch (slot 0: the caller), on a cache
+  /// line of its own.
+  struct alignas(64) Range {
+    std::atomic<size_t> next{0};
+    size_t end = 0;
+  };
 
   std::vector<std::thread> threads_;
   std::mutex mutex_;
@@ -47,8 +59,7 @@ private:
   bool stop_ = false;
   Task task_ = nullptr;
   void *ctx_ = nullptr;
-  size_t count_ = 0;
-  std::atomic<size_t> next_{0};
+  std::unique_ptr<Range[]> ranges_; ///< workers + 1
 };
 
 } // namespace rigc
