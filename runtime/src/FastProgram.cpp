@@ -102,9 +102,13 @@ constexpr uint32_t kBatchConstants = 1u << 30;
 constexpr uint32_t kBatchTemps = 2u << 30;
 constexpr uint32_t kBatchIndexMask = (1u << 30) - 1;
 
-// Temporaries hoisted out of their expression into a group (scalar code only)
-// get slots of their own, numbered from here, after the stack temporaries.
+// Temporaries hoisted out of their expression into a group get slots of their
+// own, numbered from here, after the stack temporaries. They live until the
+// end of their chunk of a level: the batch code's chunks hold at most
+// kBatchHoistLimit of them (its temporaries are an array on the stack), the
+// scalar code's a whole level (its temporaries are in the caller's frame).
 constexpr uint32_t kHoistedBase = 1u << 20;
+constexpr uint32_t kBatchHoistLimit = 256;
 
 struct Translator {
   std::vector<FastProgram::Instruction> code; ///< the current expression's
@@ -273,7 +277,7 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
     std::vector<uint32_t> groups;
     uint32_t hoisted = 0, groupedExpressions = 0;
   };
-  auto schedule = [&](bool hoist) {
+  auto schedule = [&](bool hoist, uint32_t hoistLimit) {
     Schedule out;
     struct Key {
       unsigned terms, start, constant;
@@ -310,10 +314,41 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
         appendRecord(m);
       out.code.push_back(group);
     };
+    std::vector<Instruction> members[kMaxGroupTerms * 4];
+    std::vector<Instruction> selects[kOpcodeCount];
+    std::vector<Instruction> rest;
+    uint32_t hoistedInChunk = 0;
+    // Ends a chunk: its groups, its compare-and-select groups, the rest.
+    auto flush = [&] {
+      for (unsigned k = 0; k < kMaxGroupTerms * 4; ++k) {
+        emitGroup(Key{k / 4 + 1, (k / 2) % 2, k % 2}, members[k]);
+        members[k].clear();
+      }
+      for (unsigned op = 0; op < kOpcodeCount; ++op) {
+        if (selects[op].empty())
+          continue;
+        Instruction group{};
+        group.op = OpSelGroup;
+        group.src[0] = op;
+        group.src[2] = static_cast<uint32_t>(out.groups.size());
+        group.src[3] = static_cast<uint32_t>(selects[op].size());
+        for (const Instruction &sel : selects[op]) {
+          out.groups.push_back(sel.dst);
+          out.groups.insert(out.groups.end(), sel.src, sel.src + 4);
+        }
+        out.code.push_back(group);
+        selects[op].clear();
+      }
+      for (const Instruction &insn : rest) {
+        if (groupTerms(insn) > 0)
+          emitGroup(keyOf(insn), {insn});
+        else
+          out.code.push_back(insn);
+      }
+      rest.clear();
+      hoistedInChunk = 0;
+    };
     for (uint32_t l = 0; l <= maxLevel && count > 0; ++l) {
-      std::vector<Instruction> members[kMaxGroupTerms * 4];
-      std::vector<Instruction> selects[kOpcodeCount];
-      std::vector<Instruction> rest;
       for (uint32_t e = 0; e < count; ++e) {
         if (level[e] != l)
           continue;
@@ -324,6 +359,8 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
           continue;
         }
         if (hoist) {
+          if (hoistedInChunk + code.size() > hoistLimit)
+            flush();
           // Rename in program order: a stack slot may be reused once read.
           uint32_t renamed[format::kMaxDepth + 1];
           for (uint32_t slot = 0; slot <= format::kMaxDepth; ++slot)
@@ -356,7 +393,8 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
             const bool writesTemp = (insn.dst & kTempTag) != 0;
             if (writesTemp && groupTerms(insn) > 0 && !readsTemporary(insn)) {
               const uint32_t slot = insn.dst & ~kTagMask;
-              insn.dst = kTempTag | (kHoistedBase + out.hoisted++);
+              insn.dst = kTempTag | (kHoistedBase + hoistedInChunk++);
+              out.hoisted = std::max(out.hoisted, hoistedInChunk);
               renamed[slot] = insn.dst;
               members[keyIndex(keyOf(insn))].push_back(insn);
               continue;
@@ -373,28 +411,7 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
         }
         rest.insert(rest.end(), code.begin(), code.end());
       }
-      for (unsigned k = 0; k < kMaxGroupTerms * 4; ++k)
-        emitGroup(Key{k / 4 + 1, (k / 2) % 2, k % 2}, members[k]);
-      for (unsigned op = 0; op < kOpcodeCount; ++op) {
-        if (selects[op].empty())
-          continue;
-        Instruction group{};
-        group.op = OpSelGroup;
-        group.src[0] = op;
-        group.src[2] = static_cast<uint32_t>(out.groups.size());
-        group.src[3] = static_cast<uint32_t>(selects[op].size());
-        for (const Instruction &sel : selects[op]) {
-          out.groups.push_back(sel.dst);
-          out.groups.insert(out.groups.end(), sel.src, sel.src + 4);
-        }
-        out.code.push_back(group);
-      }
-      for (const Instruction &insn : rest) {
-        if (groupTerms(insn) > 0)
-          emitGroup(keyOf(insn), {insn});
-        else
-          out.code.push_back(insn);
-      }
+      flush(); // the next level may read this one's outputs
     }
     Instruction halt{};
     halt.op = OpHalt;
@@ -402,8 +419,8 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
     return out;
   };
 
-  Schedule scalar = schedule(/*hoist=*/true);
-  Schedule batch = schedule(/*hoist=*/false);
+  Schedule scalar = schedule(/*hoist=*/true, ~0u);
+  Schedule batch = schedule(/*hoist=*/true, kBatchHoistLimit);
   groupedExpressions_ = scalar.groupedExpressions;
 
   // Resolve the tags: frame indices for the scalar code, and (for the batch
@@ -425,10 +442,11 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
   auto batchOperand = [&](uint32_t &operand) {
     if (operand == kNoStart)
       return;
+    const uint32_t index = operand & ~kTagMask;
     if (operand & kConstTag)
-      operand = kBatchConstants | (operand & ~kTagMask);
+      operand = kBatchConstants | index;
     else if (operand & kTempTag)
-      operand = kBatchTemps | (operand & ~kTagMask);
+      operand = kBatchTemps | (index >= kHoistedBase ? format::kMaxDepth + (index - kHoistedBase) : index);
   };
   // A constant-coefficient group's k and start slots hold the constant's bits.
   auto inlineConstant = [&](uint32_t &operand) {
@@ -831,6 +849,27 @@ template <class L> RIGC_INLINE void runBlock(const FastProgram::Instruction *ip,
       }
       continue;
     }
+    case OpSelGroup: {
+      const uint32_t *record = groups + s[2];
+      switch (s[0]) {
+#define RIGC_SELECT_GROUP(OPCODE, CMP)                                                          \
+      case OPCODE:                                                                             \
+        for (uint32_t r = 0; r < s[3]; ++r, record += 5) {                                     \
+          F a = LOAD(record[1]), b = LOAD(record[2]);                                          \
+          STORE(record[0], PICK(BITS(a CMP b), LOAD(record[3]), LOAD(record[4])));             \
+        }                                                                                      \
+        break;
+        RIGC_SELECT_GROUP(OpSelEq, ==)
+        RIGC_SELECT_GROUP(OpSelNe, !=)
+        RIGC_SELECT_GROUP(OpSelGt, >)
+        RIGC_SELECT_GROUP(OpSelGe, >=)
+        RIGC_SELECT_GROUP(OpSelLt, <)
+        RIGC_SELECT_GROUP(OpSelLe, <=)
+#undef RIGC_SELECT_GROUP
+      default: break; // never built
+      }
+      continue;
+    }
     case OpHalt: return;
     default: break;
     }
@@ -866,12 +905,13 @@ template <class L> RIGC_INLINE void runBlock(const FastProgram::Instruction *ip,
 }
 #pragma GCC diagnostic pop
 
-// The entry points own the temporaries (at most format::kMaxDepth per lane:
-// an expression never holds more values than its stack depth).
+// The entry points own the temporaries: at most format::kMaxDepth per lane
+// (an expression never holds more values than its stack depth), then the
+// hoisted ones, at most kBatchHoistLimit per chunk (10 kB for 8 lanes).
 #if defined(__x86_64__) || defined(__i386__)
 __attribute__((target("avx2"))) void runBlock8(const FastProgram::Instruction *ip, const uint32_t *terms,
                                                const uint32_t *groups, float *block, float *constants) {
-  alignas(32) float temps[format::kMaxDepth * 8];
+  alignas(32) float temps[(format::kMaxDepth + kBatchHoistLimit) * 8];
   runBlock<Lanes8>(ip, terms, groups, BatchBases{{block, constants, temps}});
 }
 bool haveAvx2() {
@@ -881,14 +921,14 @@ bool haveAvx2() {
 #else
 void runBlock8(const FastProgram::Instruction *ip, const uint32_t *terms, const uint32_t *groups,
                float *block, float *constants) {
-  alignas(32) float temps[format::kMaxDepth * 8];
+  alignas(32) float temps[(format::kMaxDepth + kBatchHoistLimit) * 8];
   runBlock<Lanes8>(ip, terms, groups, BatchBases{{block, constants, temps}});
 }
 bool haveAvx2() { return false; }
 #endif
 void runBlock4(const FastProgram::Instruction *ip, const uint32_t *terms, const uint32_t *groups,
                float *block, float *constants) {
-  alignas(16) float temps[format::kMaxDepth * 4];
+  alignas(16) float temps[(format::kMaxDepth + kBatchHoistLimit) * 4];
   runBlock<Lanes4>(ip, terms, groups, BatchBases{{block, constants, temps}});
 }
 #else

@@ -292,6 +292,27 @@ TEST(FastProgram, GroupsRespectDependencies) {
     checkRig(p, rng, "dependent groups, round " + std::to_string(round));
 }
 
+TEST(FastProgram, ManySelectsInOneLevel) {
+  // 300 compare-and-select expressions of one level hoist 600 arms: more than
+  // the batch code keeps at once (its temporaries are a fixed array), so its
+  // level is cut into chunks, each with its own groups; the scalar code takes
+  // the level whole. Both must still give the VM's bits.
+  std::mt19937_64 rng(6);
+  std::vector<std::string> sources;
+  const char *const kCompare[] = {">", ">=", "<", "<=", "==", "!="};
+  for (int e = 0; e < 300; ++e)
+    sources.push_back("if (.I[0] " + std::string(kCompare[e % 6]) + " " + std::to_string(e % 7 - 3) +
+                      ") .O[0] = .I[1]/" + std::to_string(e % 5 + 2) + " + " + std::to_string(e) +
+                      "; else .O[0] = .I[2]*" + std::to_string(e % 9 + 1) + " - 1;");
+  ir::Module rig = rigFromSources(sources, rng, /*exactInputs=*/true);
+  std::string errors;
+  ASSERT_TRUE(rigc::testing::runLevel(rig, 2, errors)) << errors;
+  Program p = loadModule(rig);
+  ASSERT_EQ(p.expressionCount(), 300u);
+  for (int round = 0; round < 4; ++round)
+    checkRig(p, rng, "many selects, round " + std::to_string(round));
+}
+
 TEST(FastProgram, EmptyProgram) {
   Program empty;
   const FastProgram fast(empty);
