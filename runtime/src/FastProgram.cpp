@@ -108,7 +108,15 @@ constexpr uint32_t kBatchIndexMask = (1u << 30) - 1;
 // kBatchHoistLimit of them (its temporaries are an array on the stack), the
 // scalar code's a whole level (its temporaries are in the caller's frame).
 constexpr uint32_t kHoistedBase = 1u << 20;
-constexpr uint32_t kBatchHoistLimit = 256;
+constexpr uint32_t kBatchHoistLimit = 128;
+
+// Stack temporaries an expression can need at once. Operands are emitted left
+// to right, so while a node's last operand is evaluated its first ones (at
+// most 4: hermite has 5) hold temporaries, at every node of the path from the
+// root, which the verifier bounds by format::kMaxDepth nodes. (The iterative
+// VM's stack depth, which the verifier also bounds, is for right-to-left
+// order and does not bound this one.)
+constexpr uint32_t kMaxStackTemps = 4 * format::kMaxDepth;
 
 struct Translator {
   std::vector<FastProgram::Instruction> code; ///< the current expression's
@@ -362,11 +370,11 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
           if (hoistedInChunk + code.size() > hoistLimit)
             flush();
           // Rename in program order: a stack slot may be reused once read.
-          uint32_t renamed[format::kMaxDepth + 1];
-          for (uint32_t slot = 0; slot <= format::kMaxDepth; ++slot)
+          uint32_t renamed[kMaxStackTemps + 1];
+          for (uint32_t slot = 0; slot <= kMaxStackTemps; ++slot)
             renamed[slot] = kTempTag | slot;
           auto rename = [&](uint32_t &x) {
-            if (x != kNoStart && (x & kTempTag) && (x & ~kTagMask) <= format::kMaxDepth)
+            if (x != kNoStart && (x & kTempTag) && (x & ~kTagMask) <= kMaxStackTemps)
               x = renamed[x & ~kTagMask];
           };
           std::vector<Instruction> kept;
@@ -391,7 +399,10 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
                 rename(insn.src[i]);
             }
             const bool writesTemp = (insn.dst & kTempTag) != 0;
-            if (writesTemp && groupTerms(insn) > 0 && !readsTemporary(insn)) {
+            // (An expression with more hoistable arms than a chunk holds keeps
+            // the rest in place: also found by fuzz_differential.)
+            if (writesTemp && groupTerms(insn) > 0 && !readsTemporary(insn) &&
+                hoistedInChunk < hoistLimit) {
               const uint32_t slot = insn.dst & ~kTagMask;
               insn.dst = kTempTag | (kHoistedBase + hoistedInChunk++);
               out.hoisted = std::max(out.hoisted, hoistedInChunk);
@@ -446,7 +457,7 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
     if (operand & kConstTag)
       operand = kBatchConstants | index;
     else if (operand & kTempTag)
-      operand = kBatchTemps | (index >= kHoistedBase ? format::kMaxDepth + (index - kHoistedBase) : index);
+      operand = kBatchTemps | (index >= kHoistedBase ? kMaxStackTemps + (index - kHoistedBase) : index);
   };
   // A constant-coefficient group's k and start slots hold the constant's bits.
   auto inlineConstant = [&](uint32_t &operand) {
@@ -905,13 +916,13 @@ template <class L> RIGC_INLINE void runBlock(const FastProgram::Instruction *ip,
 }
 #pragma GCC diagnostic pop
 
-// The entry points own the temporaries: at most format::kMaxDepth per lane
-// (an expression never holds more values than its stack depth), then the
-// hoisted ones, at most kBatchHoistLimit per chunk (10 kB for 8 lanes).
+// The entry points own the temporaries: at most kMaxStackTemps per lane for
+// an expression's own, then the hoisted ones, at most kBatchHoistLimit per
+// chunk (12 kB in all for 8 lanes).
 #if defined(__x86_64__) || defined(__i386__)
 __attribute__((target("avx2"))) void runBlock8(const FastProgram::Instruction *ip, const uint32_t *terms,
                                                const uint32_t *groups, float *block, float *constants) {
-  alignas(32) float temps[(format::kMaxDepth + kBatchHoistLimit) * 8];
+  alignas(32) float temps[(kMaxStackTemps + kBatchHoistLimit) * 8];
   runBlock<Lanes8>(ip, terms, groups, BatchBases{{block, constants, temps}});
 }
 bool haveAvx2() {
@@ -921,14 +932,14 @@ bool haveAvx2() {
 #else
 void runBlock8(const FastProgram::Instruction *ip, const uint32_t *terms, const uint32_t *groups,
                float *block, float *constants) {
-  alignas(32) float temps[(format::kMaxDepth + kBatchHoistLimit) * 8];
+  alignas(32) float temps[(kMaxStackTemps + kBatchHoistLimit) * 8];
   runBlock<Lanes8>(ip, terms, groups, BatchBases{{block, constants, temps}});
 }
 bool haveAvx2() { return false; }
 #endif
 void runBlock4(const FastProgram::Instruction *ip, const uint32_t *terms, const uint32_t *groups,
                float *block, float *constants) {
-  alignas(16) float temps[(format::kMaxDepth + kBatchHoistLimit) * 4];
+  alignas(16) float temps[(kMaxStackTemps + kBatchHoistLimit) * 4];
   runBlock<Lanes4>(ip, terms, groups, BatchBases{{block, constants, temps}});
 }
 #else

@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -311,6 +312,29 @@ TEST(FastProgram, ManySelectsInOneLevel) {
   ASSERT_EQ(p.expressionCount(), 300u);
   for (int round = 0; round < 4; ++round)
     checkRig(p, rng, "many selects, round " + std::to_string(round));
+}
+
+TEST(FastProgram, OneExpressionWithMoreArmsThanABatchChunk) {
+  // The largest of 80 selects (a balanced tree of max, which no pass
+  // reassociates, so within the depth limit) has 160 hoistable arms in one
+  // expression, more than a batch chunk holds
+  // (128): the arms beyond it stay in place. fuzz_differential found the
+  // overflow this tests for.
+  std::function<std::string(int, int)> sum = [&](int lo, int hi) -> std::string {
+    if (hi - lo == 1)
+      return "(.I[0] > " + std::to_string(lo % 11 - 5) + " ? .I[1]/" + std::to_string(lo % 7 + 2) +
+             " + " + std::to_string(lo) + " : .I[2]*" + std::to_string(lo % 5 + 1) + " - 1)";
+    const int mid = (lo + hi) / 2;
+    return "max(" + sum(lo, mid) + ", " + sum(mid, hi) + ")";
+  };
+  std::mt19937_64 rng(8);
+  ir::Module rig = rigFromSources({".O[0] = " + sum(0, 80) + ";"}, rng, /*exactInputs=*/true);
+  std::string errors;
+  ASSERT_TRUE(rigc::testing::runLevel(rig, 2, errors)) << errors;
+  Program p = loadModule(rig);
+  ASSERT_EQ(p.expressionCount(), 1u);
+  for (int round = 0; round < 4; ++round)
+    checkRig(p, rng, "160 arms, round " + std::to_string(round));
 }
 
 TEST(FastProgram, EmptyProgram) {
