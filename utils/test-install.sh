@@ -94,6 +94,8 @@ else
   fail "no depfile naming arm.ma for arm_rig.rigb"
 fi
 touch -d '-2 seconds' "$scratch/marker"
+# seed_rig.rigb's own time, to the nanosecond: it may have been written less than 2 s ago.
+touch -r "$engine/seed_rig.rigb" "$scratch/seed-before"
 touch "$scratch/examples/scene/arm.ma"
 planned="$(ninja -C "$engine" -n)"
 case "$planned" in *"rig arm_rig"*) ;; *) echo "$planned" >&2; fail "touching arm.ma plans no arm_rig rebuild" ;; esac
@@ -101,7 +103,7 @@ case "$planned" in *"rig seed_rig"*) echo "$planned" >&2; fail "touching arm.ma 
 ninja -C "$engine" > "$scratch/build2.log"
 grep -o 'rigc: compiling rig [a-z_]* -> [a-z_.]*' "$scratch/build2.log" | sort | sed 's/^/rebuilt: /'
 [ "$engine/arm_rig.rigb" -nt "$scratch/marker" ] || fail "arm_rig.rigb was not rewritten"
-[ "$engine/seed_rig.rigb" -nt "$scratch/marker" ] && fail "seed_rig.rigb was rewritten"
+[ "$engine/seed_rig.rigb" -nt "$scratch/seed-before" ] && fail "seed_rig.rigb was rewritten"
 echo "seed_rig.rigb untouched"
 
 echo "== a newer format version"
