@@ -45,6 +45,7 @@
 #include "passes/PassManager.h"
 #include "rigc/FastProgram.h"
 #include "rigc/Program.h"
+#include "test/support/ErrorBound.h"
 #include "test/support/RandomExpr.h"
 #include "test/support/RunPipeline.h"
 
@@ -218,6 +219,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     programInputs[n] = inputs[n];
 
   std::vector<float> reference;
+  std::vector<rigc::testing::BoundedValue> referenceBounds;
   double scale = -1.0;
   // -O0, -O1, -O2, then -O1 and -O2 under --strict-fp.
   for (int run = 0; run < 5; ++run) {
@@ -234,18 +236,31 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     std::vector<float> got = ir::interpret(f, programInputs);
     const std::string what = source + "\n-O" + std::to_string(level) +
                              (strictFp ? " --strict-fp" : "") + "\n" + ir::print(m);
+    const std::vector<double> exactInputs(programInputs.begin(), programInputs.end());
     if (run == 0) {
       reference = got;
       scale = liveScale(f, evaluateAll(f, programInputs));
+      referenceBounds = rigc::testing::evaluateWithErrorBound(f, exactInputs);
     } else if (strictFp) {
       for (size_t k = 0; k < got.size(); ++k)
         FUZZ_CHECK(sameBits(reference[k], got[k]), "%s\noutput %zu: -O0 %a, strict %a", what.c_str(),
                    k, double(reference[k]), double(got[k]));
     } else if (scale > 0) {
-      for (size_t k = 0; k < got.size(); ++k)
-        FUZZ_CHECK(std::fabs(double(reference[k]) - double(got[k])) <= kRelTolerance * scale,
-                   "%s\noutput %zu: -O0 %a, -O%d %a (scale %g)", what.c_str(), k,
-                   double(reference[k]), level, double(got[k]), scale);
+      // Both results are within their float32 running-error bounds of the
+      // exact value (test/support/ErrorBound.h, first order, so doubled): an
+      // ill-conditioned expression, such as a division by a difference
+      // near zero, may magnify a reassociation's one rounding far beyond
+      // 1e-6 of its largest value, and the inexact contract allows that.
+      const std::vector<rigc::testing::BoundedValue> bounds =
+          rigc::testing::evaluateWithErrorBound(f, exactInputs);
+      for (size_t k = 0; k < got.size(); ++k) {
+        const double tolerance =
+            kRelTolerance * scale + 2 * (referenceBounds[k].error + bounds[k].error);
+        FUZZ_CHECK(!(std::fabs(double(reference[k]) - double(got[k])) > tolerance),
+                   "%s\noutput %zu: -O0 %a, -O%d %a (scale %g, error bounds %g and %g)",
+                   what.c_str(), k, double(reference[k]), level, double(got[k]), scale,
+                   referenceBounds[k].error, bounds[k].error);
+      }
     }
     if (fitsTheFormat(f))
       checkVms(m, programInputs, got, what);
