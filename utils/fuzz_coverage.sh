@@ -29,7 +29,7 @@ sources_of() {
     fuzz_maya) echo "frontend/MayaAscii.cpp frontend/Lexer.cpp frontend/Parser.cpp frontend/Lower.cpp support" ;;
     fuzz_ir) echo "ir/Parser.cpp ir/Printer.cpp ir/Verifier.cpp" ;;
     fuzz_rigb) echo "runtime/src/Program.cpp runtime/src/CheckCode.cpp runtime/src/Evaluate.cpp runtime/src/FastProgram.cpp" ;;
-    fuzz_differential) echo "passes backend/Bytecode.cpp backend/RigFile.cpp runtime/src ir/Interpreter.cpp" ;;
+    fuzz_differential) echo "passes backend/Bytecode.cpp backend/RigFile.cpp runtime/src/Program.cpp runtime/src/CheckCode.cpp runtime/src/Evaluate.cpp runtime/src/FastProgram.cpp ir/Interpreter.cpp" ;;
     fuzz_rig_json) echo "frontend/RigDescription.cpp" ;;
   esac
 }

@@ -93,7 +93,7 @@ def main():
     w(f"Run: {context.get('date', '?')}, {context.get('num_cpus', '?')} CPUs at "
       f"{context.get('mhz_per_cpu', '?')} MHz, load average "
       f"{', '.join(f'{x:.2f}' for x in context.get('load_avg', []))}; "
-      f"medians of {context.get('repetitions', runs and 'the') or 1} repetitions. CPU time.")
+      "medians of 3 repetitions (utils/bench.sh), CPU time (wall time where a row says so).")
     w("")
 
     # --- per workload ---------------------------------------------------------------------
