@@ -17,6 +17,8 @@
 #include "test/support/RandomExpr.h"
 #include "test/support/RunPipeline.h"
 
+#include "test/support/SameBits.h"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -27,20 +29,9 @@
 #include <sstream>
 
 using namespace rigc;
+using rigc::testing::sameBits;
 
 namespace {
-
-/// Equal bits; any NaN equals any NaN (C++ leaves a propagated NaN's sign
-/// and payload to the compiler, and the VMs share one compiler's choices
-/// only within one function).
-::testing::AssertionResult sameBits(float expected, float actual) {
-  if (std::bit_cast<uint32_t>(expected) == std::bit_cast<uint32_t>(actual) ||
-      (std::isnan(expected) && std::isnan(actual)))
-    return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "expected " << expected << " (0x" << std::hex
-                                       << std::bit_cast<uint32_t>(expected) << ") got " << actual
-                                       << " (0x" << std::bit_cast<uint32_t>(actual) << ")";
-}
 
 Program loadModule(const ir::Module &m) {
   SourceManager sm;
@@ -52,6 +43,14 @@ Program loadModule(const ir::Module &m) {
   LoadStatus s = Program::load(bytes, p);
   EXPECT_TRUE(s.ok()) << loadErrorName(s.error) << ": " << s.message;
   return p;
+}
+
+/// Runs -O`level` over `rig` and loads it through the runtime's verifier.
+Program optimizeAndLoad(ir::Module &rig, int level) {
+  std::string errors;
+  if (!rigc::testing::runLevel(rig, level, errors))
+    ADD_FAILURE() << "-O" << level << ": " << errors;
+  return loadModule(rig);
 }
 
 /// Internal-form texts -> a rig: expression e's .I[n] reads "in.<n>" or,
@@ -160,10 +159,8 @@ TEST(FastProgram, RandomRigsAtEveryLevelMatchTheRecursiveVm) {
       sources.push_back(rigc::testing::randomExpressionSource(rng, 1 + unsigned(rng() % 5), 4));
     for (int level = 0; level <= 2; ++level) {
       ir::Module rig = rigFromSources(sources, rng);
-      std::string errors;
-      ASSERT_TRUE(rigc::testing::runLevel(rig, level, errors)) << errors;
       const std::string what = "trial " + std::to_string(trial) + " -O" + std::to_string(level);
-      Program p = loadModule(rig);
+      Program p = optimizeAndLoad(rig, level);
       if (p.expressionCount() == 0 && !rig.functions.empty())
         continue;
       checkRig(p, rng, what);
@@ -191,9 +188,7 @@ TEST(FastProgram, EveryOperationOnSpecialValues) {
     sources.push_back(std::string(".O[0] = ") + body + ";");
   for (int level = 0; level <= 2; ++level) {
     ir::Module rig = rigFromSources(sources, rng, /*exactInputs=*/true);
-    std::string errors;
-    ASSERT_TRUE(rigc::testing::runLevel(rig, level, errors)) << errors;
-    Program p = loadModule(rig);
+    Program p = optimizeAndLoad(rig, level);
     // Every combination of special values on in.0, in.1, in.2.
     const uint32_t in[3] = {p.findPlug("in.0"), p.findPlug("in.1"), p.findPlug("in.2")};
     ASSERT_NE(in[2], Program::kNoPlug);
@@ -220,9 +215,7 @@ TEST(FastProgram, AffineExpressionsAreGroupedAndConstantsShared) {
   ir::Module rig = rigFromSources({".O[0] = 2.5 + .I[0]/10 + .I[1]/-30 + (.I[2] - 4)/8;",
                                    ".O[0] = .I[0] * 0.5;", ".O[0] = .I[1] * 0.5;"},
                                   rng, /*exactInputs=*/true);
-  std::string errors;
-  ASSERT_TRUE(rigc::testing::runLevel(rig, 2, errors)) << errors;
-  Program p = loadModule(rig);
+  Program p = optimizeAndLoad(rig, 2);
   const FastProgram fast(p);
   EXPECT_EQ(fast.groupCount(), 2u);
   EXPECT_EQ(fast.groupedExpressionCount(), 3u);
@@ -249,9 +242,7 @@ TEST(FastProgram, LongChainsAndSelectsStayInstructions) {
       {".O[0] = 1 + .I[0]/2 + .I[1]/3 + .I[2]/4 + .I[3]/5 + .I[4]/6 + .I[5]/7;",
        "if (.I[0] > 10) .O[0] = .I[0]/3 + .I[1]/5 - 2; else .O[0] = .I[1]/7 + 1;"},
       rng, /*exactInputs=*/true);
-  std::string errors;
-  ASSERT_TRUE(rigc::testing::runLevel(rig, 2, errors)) << errors;
-  Program p = loadModule(rig);
+  Program p = optimizeAndLoad(rig, 2);
   const FastProgram fast(p);
   EXPECT_EQ(fast.groupCount(), 2u);
   EXPECT_EQ(fast.groupedExpressionCount(), 0u);
@@ -281,9 +272,7 @@ TEST(FastProgram, GroupsRespectDependencies) {
     f.outputs[0].init = -100.0f;
     rig.functions.push_back(std::move(f));
   }
-  std::string errors;
-  ASSERT_TRUE(rigc::testing::runLevel(rig, 2, errors)) << errors;
-  Program p = loadModule(rig);
+  Program p = optimizeAndLoad(rig, 2);
   const FastProgram fast(p);
   // Level 0: e0 and e3 (madd, same shape: one group); level 1: e1; level 2: e2.
   EXPECT_EQ(fast.groupCount(), 3u);
@@ -306,9 +295,7 @@ TEST(FastProgram, ManySelectsInOneLevel) {
                       ") .O[0] = .I[1]/" + std::to_string(e % 5 + 2) + " + " + std::to_string(e) +
                       "; else .O[0] = .I[2]*" + std::to_string(e % 9 + 1) + " - 1;");
   ir::Module rig = rigFromSources(sources, rng, /*exactInputs=*/true);
-  std::string errors;
-  ASSERT_TRUE(rigc::testing::runLevel(rig, 2, errors)) << errors;
-  Program p = loadModule(rig);
+  Program p = optimizeAndLoad(rig, 2);
   ASSERT_EQ(p.expressionCount(), 300u);
   for (int round = 0; round < 4; ++round)
     checkRig(p, rng, "many selects, round " + std::to_string(round));
@@ -329,9 +316,7 @@ TEST(FastProgram, OneExpressionWithMoreArmsThanABatchChunk) {
   };
   std::mt19937_64 rng(8);
   ir::Module rig = rigFromSources({".O[0] = " + sum(0, 80) + ";"}, rng, /*exactInputs=*/true);
-  std::string errors;
-  ASSERT_TRUE(rigc::testing::runLevel(rig, 2, errors)) << errors;
-  Program p = loadModule(rig);
+  Program p = optimizeAndLoad(rig, 2);
   ASSERT_EQ(p.expressionCount(), 1u);
   for (int round = 0; round < 4; ++round)
     checkRig(p, rng, "160 arms, round " + std::to_string(round));

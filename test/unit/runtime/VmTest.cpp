@@ -20,6 +20,8 @@
 #define RIGC_HAVE_RANDOM_EXPR 1
 #endif
 
+#include "test/support/SameBits.h"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -29,6 +31,7 @@
 #include <thread>
 
 using namespace rigc;
+using rigc::testing::sameBits;
 using namespace rigc::ir;
 
 namespace {
@@ -47,17 +50,6 @@ Program load(const std::vector<uint8_t> &bytes) {
   LoadStatus s = Program::load(bytes, p);
   EXPECT_TRUE(s.ok()) << loadErrorName(s.error) << ": " << s.message;
   return p;
-}
-
-/// Equal bits; any NaN equals any NaN, since C++ leaves the sign and payload
-/// of a propagated NaN to the compiler (it may commute `a + b`).
-::testing::AssertionResult sameBits(float expected, float actual) {
-  if (std::bit_cast<uint32_t>(expected) == std::bit_cast<uint32_t>(actual) ||
-      (std::isnan(expected) && std::isnan(actual)))
-    return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "expected " << expected << " (0x" << std::hex
-                                       << std::bit_cast<uint32_t>(expected) << ") got " << actual
-                                       << " (0x" << std::bit_cast<uint32_t>(actual) << ")";
 }
 
 /// Checks every output of the single-function module `m` on `inputs` with
