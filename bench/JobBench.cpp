@@ -198,6 +198,31 @@ void BM_Job_SingleThread(benchmark::State &state, bool skin) {
 BENCHMARK_CAPTURE(BM_Job_SingleThread, single, false)->Name("BM_Job_SingleThread");
 BENCHMARK_CAPTURE(BM_Job_SingleThread, skin, true)->Name("BM_Job_SingleThreadSkin");
 
+/// Times `evaluate(buffer)` on the workload's channels, a fresh pose each
+/// iteration copied into the first channels of `buffer`, with allocation and
+/// per-expression counters.
+template <typename Evaluate>
+void timeRigEvaluation(benchmark::State &state, const JobWorkload &w, const rigc::Program &p,
+                       std::vector<float> &buffer, Evaluate evaluate) {
+  uint64_t allocs = 0;
+  size_t k = 0;
+  CountAllocations counting;
+  for (auto _ : state) {
+    const std::vector<float> &in = w.channels[k++ % kPoses];
+    std::memcpy(buffer.data(), in.data(), in.size() * sizeof(float));
+    const uint64_t before = rigc_bench::allocationCount();
+    evaluate(buffer);
+    allocs += rigc_bench::allocationCount() - before;
+    benchmark::DoNotOptimize(buffer.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["allocs/iter"] =
+      benchmark::Counter(static_cast<double>(allocs), benchmark::Counter::kAvgIterations);
+  state.counters["ns/expr"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * p.expressionCount(),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void BM_Job_Expressions(benchmark::State &state) {
   JobWorkload &w = jobWorkload();
   if (!w.error.empty()) {
@@ -206,23 +231,7 @@ void BM_Job_Expressions(benchmark::State &state) {
   }
   const rigc::Program &p = w.character.program();
   std::vector<float> channels(p.plugCount());
-  uint64_t allocs = 0;
-  size_t k = 0;
-  CountAllocations counting;
-  for (auto _ : state) {
-    const std::vector<float> &in = w.channels[k++ % kPoses];
-    std::memcpy(channels.data(), in.data(), in.size() * sizeof(float));
-    const uint64_t before = rigc_bench::allocationCount();
-    p.evaluateRecursive(channels);
-    allocs += rigc_bench::allocationCount() - before;
-    benchmark::DoNotOptimize(channels.data());
-    benchmark::ClobberMemory();
-  }
-  state.counters["allocs/iter"] =
-      benchmark::Counter(static_cast<double>(allocs), benchmark::Counter::kAvgIterations);
-  state.counters["ns/expr"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * p.expressionCount(),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  timeRigEvaluation(state, w, p, channels, [&p](std::vector<float> &c) { p.evaluateRecursive(c); });
 }
 BENCHMARK(BM_Job_Expressions);
 
@@ -250,23 +259,7 @@ void BM_Job_ExpressionsFast(benchmark::State &state) {
       return;
     }
   }
-  uint64_t allocs = 0;
-  size_t k = 0;
-  CountAllocations counting;
-  for (auto _ : state) {
-    const std::vector<float> &in = w.channels[k++ % kPoses];
-    std::memcpy(frame.data(), in.data(), in.size() * sizeof(float));
-    const uint64_t before = rigc_bench::allocationCount();
-    fast.evaluate(frame);
-    allocs += rigc_bench::allocationCount() - before;
-    benchmark::DoNotOptimize(frame.data());
-    benchmark::ClobberMemory();
-  }
-  state.counters["allocs/iter"] =
-      benchmark::Counter(static_cast<double>(allocs), benchmark::Counter::kAvgIterations);
-  state.counters["ns/expr"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * p.expressionCount(),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  timeRigEvaluation(state, w, p, frame, [&fast](std::vector<float> &f) { fast.evaluate(f); });
 }
 BENCHMARK(BM_Job_ExpressionsFast);
 

@@ -440,7 +440,6 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
   const uint32_t tempBase = constantBase + static_cast<uint32_t>(constants_.size());
   const uint32_t hoistedBase = tempBase + t.maxTemps;
   frameSize_ = hoistedBase + scalar.hoisted;
-  maxTemps_ = t.maxTemps;
   auto frameIndex = [&](uint32_t &operand) {
     if (operand == kNoStart)
       return;

@@ -110,7 +110,7 @@ private:
   std::vector<Instruction> batchCode_;
   std::vector<uint32_t> batchTerms_, batchGroups_;
   std::vector<float> broadcast4_, broadcast8_; ///< each constant 4 / 8 times
-  uint32_t maxTemps_ = 0, groupedExpressions_ = 0;
+  uint32_t groupedExpressions_ = 0;
   std::vector<float> constants_;           ///< frame[plugCount_ + k]
   std::vector<uint32_t> initPlugs_;        ///< outputs and their init values
   std::vector<float> initValues_;
