@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <unordered_set>
 
 namespace rigc::backend {
 
@@ -121,13 +122,19 @@ private:
   std::vector<uint32_t> constantBits_;
 };
 
+/// Node counts are added up to this and no further: anything above it is
+/// refused anyway, and the sums of a DAG that unfolds exponentially never
+/// overflow. A count that reached it prints as "more than kMaxCountedNodes".
+constexpr uint64_t kMaxCountedNodes = 1000000000000; // 10^12
+constexpr uint64_t kSaturate = kMaxCountedNodes + 1;
+
 /// Checks the IR the walk relies on and measures the tree below `root`:
-/// nodes (leaves counted once) and depth, as the encoding will have them.
+/// nodes (leaves counted once; kSaturate when more than kMaxCountedNodes)
+/// and depth, as the encoding will have them.
 bool measure(const ir::Function &f, ir::ValueId root, uint64_t &nodes, unsigned &depth,
              std::string &error) {
   std::vector<uint64_t> size(root + 1, 0);
   std::vector<unsigned> height(root + 1, 0);
-  constexpr uint64_t kSaturate = uint64_t(1) << 40;
   for (ir::ValueId v = 0; v <= root; ++v) {
     const ir::Instr &in = f.at(v);
     if (unsigned(in.op) >= ir::kNumOps || in.operands.size() != ir::arity(in.op)) {
@@ -163,6 +170,25 @@ bool measure(const ir::Function &f, ir::ValueId root, uint64_t &nodes, unsigned 
   return true;
 }
 
+/// The distinct constants (by bits) of the tree below `root`: the size of
+/// its constant table. Linear: one backward sweep marks what the root
+/// reaches (operands come before their users).
+size_t distinctConstants(const ir::Function &f, ir::ValueId root) {
+  std::vector<uint8_t> reached(root + 1, 0);
+  reached[root] = 1;
+  std::unordered_set<uint32_t> bits;
+  for (ir::ValueId v = root + 1; v-- > 0;) {
+    if (!reached[v])
+      continue;
+    const ir::Instr &in = f.at(v);
+    if (in.op == ir::Op::Const)
+      bits.insert(std::bit_cast<uint32_t>(in.imm));
+    for (ir::ValueId o : in.operands)
+      reached[o] = 1;
+  }
+  return bits.size();
+}
+
 } // namespace
 
 bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression &out,
@@ -191,9 +217,20 @@ bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression
     return false;
   }
   if (nodes > format::kMaxCodeLength) {
-    error = where() + ": output " + std::to_string(outputIndex) + " unfolds to " +
-            std::to_string(nodes) + " nodes; at most " + std::to_string(format::kMaxCodeLength) +
+    const std::string count = nodes > kMaxCountedNodes
+                                  ? "more than " + std::to_string(kMaxCountedNodes)
+                                  : std::to_string(nodes);
+    error = where() + ": output " + std::to_string(outputIndex) + " unfolds to " + count +
+            " nodes; at most " + std::to_string(format::kMaxCodeLength) +
             " bytes of code fit in one expression";
+    return false;
+  }
+  // Before the walk, so the message has the table's size, not the first
+  // index past it.
+  if (const size_t constants = distinctConstants(f, o.value); constants > format::kMaxLeafIndex) {
+    error = where() + ": output " + std::to_string(outputIndex) + " uses " +
+            std::to_string(constants) + " distinct constants; at most " +
+            std::to_string(format::kMaxLeafIndex) + " fit in one expression";
     return false;
   }
   if (depth > format::kMaxDepth) {

@@ -2,7 +2,8 @@
 //
 // The plug map is found by name in the loaded program (so it uses the same
 // plug numbering the VM and the generated C++ use), then every section is
-// written little-endian and 4-byte aligned in the order the loader expects.
+// written little-endian and 4-byte aligned in the order the loader expects;
+// the size and the CRC-32C go into the header last (format::sealFile).
 //
 //===----------------------------------------------------------------------===//
 #include "backend/CharacterFile.h"
@@ -10,6 +11,7 @@
 #include "rigc/Character.h"
 
 #include <bit>
+#include <cstdint>
 #include <cstring>
 #include <map>
 
@@ -124,7 +126,12 @@ bool writeCharacterFile(const frontend::RigDescription &rig, const std::vector<u
   bytes.push_back(static_cast<uint8_t>(kVersion >> 8));
   bytes.push_back(1); // little-endian
   bytes.push_back(0);
-  putU32(bytes, 0); // file size, patched below
+  putU32(bytes, 0); // file size and
+  putU32(bytes, 0); // checksum, set by format::sealFile once the file is complete
+  // The bind channels are in rigc's units, as the embedded program's channels.
+  const format::ChannelConvention &convention = format::kConvention;
+  for (uint8_t v : {convention.angle, convention.distance, convention.time, convention.plugNames})
+    bytes.push_back(v);
   putU32(bytes, static_cast<uint32_t>(rig.joints.size()));
   putU32(bytes, static_cast<uint32_t>(remap.size()));
   putF32(bytes, rig.mayaUnitsPerEngineUnit);
@@ -153,12 +160,17 @@ bool writeCharacterFile(const frontend::RigDescription &rig, const std::vector<u
   }
   for (uint32_t j : remap)
     putU32(bytes, j);
-  setU32(bytes, 24, static_cast<uint32_t>(bytes.size()));
+  setU32(bytes, kNamesOffset, static_cast<uint32_t>(bytes.size()));
   bytes.insert(bytes.end(), names.begin(), names.end());
   padTo4(bytes);
-  setU32(bytes, 32, static_cast<uint32_t>(bytes.size()));
+  setU32(bytes, kProgramOffset, static_cast<uint32_t>(bytes.size()));
   bytes.insert(bytes.end(), rigb.begin(), rigb.end());
-  setU32(bytes, 8, static_cast<uint32_t>(bytes.size()));
+  if (bytes.size() > UINT32_MAX) {
+    diag.error(rig.expressionsLoc, "the character would take " + std::to_string(bytes.size()) +
+                                       " bytes; its u32 size field allows at most 4294967295");
+    return false;
+  }
+  format::sealFile(bytes, kFileSizeOffset, kChecksumOffset);
 
   Character check;
   if (CharacterLoadStatus s = Character::load(bytes, check); !s.ok) {

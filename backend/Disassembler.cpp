@@ -85,6 +85,9 @@ std::string disassemble(const Program &p, size_t fileBytes) {
                     std::to_string(p.maxRecursionDepth()) + ", max stack " +
                     std::to_string(p.maxStackDepth()) +
                     (p.hasPlugNames() ? "" : ", plug names stripped") + "\n";
+  // The loader refuses any other convention, so the file holds rigc's.
+  out += "checksum 0x" + hex(p.checksum(), 8) + " (CRC-32C), channels hold " +
+         format::describeConvention(format::kConvention) + "\n";
   for (uint32_t i = 0; i < p.plugCount(); ++i)
     out += "plug " + std::to_string(i) + " 0x" + hex(p.plugHash(i), 8) + " " + plugLabel(p, i) +
            "\n";

@@ -11,10 +11,12 @@
 
 #include "ir/Rig.h"
 #include "rigc/Format.h"
+#include "rigc/PlugName.h"
 #include "rigc/Program.h"
 
 #include <algorithm>
 #include <bit>
+#include <cstdint>
 #include <cstdio>
 #include <string_view>
 #include <unordered_map>
@@ -103,13 +105,16 @@ bool serializeRig(const std::vector<EncodedExpression> &records, std::vector<uin
                                 std::to_string(format::kMaxExpressions));
     return false;
   }
-  for (std::string_view name : plugs)
-    if (name.empty() || name.size() > format::kMaxNameLength) {
-      diag.error(SourceLoc{}, "plug name '" + std::string(name.substr(0, 64)) +
-                                  "' is empty or longer than " +
-                                  std::to_string(format::kMaxNameLength) + " bytes");
+  // The loader refuses any other name; the readers check names where they
+  // enter, so this is for modules built another way (IR text, code).
+  for (std::string_view name : plugs) {
+    size_t offset = 0;
+    std::string why;
+    if (!checkPlugName(name, offset, why)) {
+      diag.error(SourceLoc{}, why);
       return false;
     }
+  }
   // The runtime binds a file without names by hash, and refuses two plugs
   // with one hash in any file, so a collision is an error whatever the option.
   std::unordered_map<uint32_t, std::string_view> byHash;
@@ -151,6 +156,12 @@ bool serializeRig(const std::vector<EncodedExpression> &records, std::vector<uin
   w.u16(format::kVersion);
   w.u8(format::kLittleEndian);
   w.u8(options.plugNames ? format::kFlagPlugNames : 0);
+  w.u32(0); // the file size and
+  w.u32(0); // the checksum, both set once the file is complete
+  w.u8(format::kConvention.angle);
+  w.u8(format::kConvention.distance);
+  w.u8(format::kConvention.time);
+  w.u8(format::kConvention.plugNames);
   w.varint(uint32_t(plugs.size()));
   w.varint(uint32_t(records.size()));
   s.headerBytes = w.size();
@@ -225,6 +236,13 @@ bool serializeRig(const std::vector<EncodedExpression> &records, std::vector<uin
     s.maxCodeLength = std::max(s.maxCodeLength, e.code.size());
     s.constants += e.constants.size();
   }
+  if (out.size() > UINT32_MAX) {
+    diag.error(SourceLoc{}, "the rig's .rigb would take " + std::to_string(out.size()) +
+                                " bytes; its u32 size field allows at most 4294967295");
+    out.clear();
+    return false;
+  }
+  format::sealFile(out, format::kFileSizeOffset, format::kChecksumOffset);
   s.fileBytes = out.size();
   s.plugs = plugs.size();
   s.expressions = records.size();

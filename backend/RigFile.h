@@ -1,7 +1,8 @@
 //===- RigFile.h - write a module as a .rigb file --------------------------===//
 //
-// The binary a game ships (format version 2; layout in docs/bytecode.md,
-// constants in runtime/include/rigc/Format.h): a header, the rig's plug table
+// The binary a game ships (format version 3; layout in docs/bytecode.md,
+// constants in runtime/include/rigc/Format.h): a header (with the file's size,
+// its CRC-32C and the channel convention it holds), the rig's plug table
 // (every plug name once, or with --plug-names=strip only its FNV-1a 32 hash,
 // the talk's "unique joint hash name"), then one record per output tree in
 // dependency order (ir::orderByDependency) with its output plug, input plugs,

@@ -2,6 +2,10 @@
 //
 // The runtime never trusts a file (docs/bytecode.md): rigc::Program::load is
 // the only way to an evaluable Program, and after it the VMs run unchecked.
+// Every input is loaded twice: as it is (almost always refused by its size
+// or its CRC-32C, which random bytes do not match), and with its size and
+// checksum fields set to match its bytes, as a hostile file would have them,
+// so the verifier behind the checksum is fuzzed as before.
 // So any buffer load accepts must evaluate without a sanitizer finding on a
 // zeroed channel array, with both evaluators: the recursive one (lazy
 // selects) and the iterative one (value stack). Their results must also be
@@ -23,13 +27,16 @@
 
 using namespace rigc;
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+namespace {
+
+/// Loads and, when it loads, evaluates `bytes` on every engine.
+void loadAndEvaluate(std::span<const uint8_t> bytes) {
   Program p;
-  LoadStatus status = Program::load(std::span<const uint8_t>(data, size), p);
+  LoadStatus status = Program::load(bytes, p);
   if (!status.ok()) {
     FUZZ_CHECK(p.expressionCount() == 0 && p.plugCount() == 0,
                "a refused buffer left a non-empty program (%s)", status.message.c_str());
-    return 0;
+    return;
   }
   auto same = [](float a, float b) {
     return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b) || (std::isnan(a) && std::isnan(b));
@@ -75,6 +82,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         FUZZ_CHECK(same(expected[lane][plug], block[size_t(plug) * width + lane]),
                    "width %u lane %u plug %u: recursive %g, batch %g", width, lane, plug,
                    double(expected[lane][plug]), double(block[size_t(plug) * width + lane]));
+  }
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+  std::span<const uint8_t> bytes(data, size);
+  loadAndEvaluate(bytes);
+  if (size >= format::kHeaderSize) {
+    std::vector<uint8_t> sealed(data, data + size);
+    format::sealFile(sealed, format::kFileSizeOffset, format::kChecksumOffset);
+    loadAndEvaluate(sealed);
   }
   return 0;
 }

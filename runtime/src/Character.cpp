@@ -33,6 +33,7 @@
 //===----------------------------------------------------------------------===//
 #include "rigc/Character.h"
 
+#include "rigc/PlugName.h"
 #include "rigc/ThreadPool.h"
 
 #include <bit>
@@ -53,6 +54,14 @@ uint32_t readU32(std::span<const uint8_t> b, size_t at) {
 float readF32(std::span<const uint8_t> b, size_t at) { return std::bit_cast<float>(readU32(b, at)); }
 
 CharacterLoadStatus fail(std::string message) { return CharacterLoadStatus{false, std::move(message)}; }
+
+std::string hex32(uint32_t v) {
+  static const char digits[] = "0123456789abcdef";
+  std::string s = "0x";
+  for (int shift = 28; shift >= 0; shift -= 4)
+    s += digits[(v >> shift) & 15];
+  return s;
+}
 
 /// Translation row from engine units to Maya units.
 Mat4 toMayaUnits(Mat4 m, float mayaUnitsPerEngineUnit) {
@@ -113,12 +122,17 @@ size_t Character::scratchFloats() const {
   return size_t(fast_.frameSize()) + size_t(jointCount()) * (9 + 16 + 16);
 }
 
-CharacterLoadStatus Character::load(std::span<const uint8_t> bytes, Character &out) {
+namespace {
+
+/// The fixed header up to the checksum and the convention, in the order that
+/// lets each check trust the one before (as Program::load's): magic and
+/// version, endianness, the declared size, the checksum over every other
+/// byte, the reserved byte, the bind channels' convention.
+CharacterLoadStatus checkHeader(std::span<const uint8_t> bytes) {
   using namespace character_format;
-  out = Character();
-  if (bytes.size() < kHeaderSize)
+  if (bytes.size() < kPreambleSize)
     return fail("the file has " + std::to_string(bytes.size()) + " bytes, fewer than the " +
-                std::to_string(kHeaderSize) + "-byte header");
+                std::to_string(kPreambleSize) + " bytes of magic, version and endianness");
   if (std::memcmp(bytes.data(), kMagic, 4) != 0)
     return fail("not a .rigc character file (the magic is not 'RIGC')");
   const uint16_t version = static_cast<uint16_t>(bytes[4] | bytes[5] << 8);
@@ -127,16 +141,58 @@ CharacterLoadStatus Character::load(std::span<const uint8_t> bytes, Character &o
                 " is not supported (this runtime reads version " + std::to_string(kVersion) + ")");
   if (bytes[6] != 1)
     return fail("endianness flag " + std::to_string(bytes[6]) + " is not 1 (little-endian)");
-  if (bytes[7] != 0)
-    return fail("the reserved header byte is not zero");
-  const uint32_t fileSize = readU32(bytes, 8), jointCount = readU32(bytes, 12),
-                 animatedCount = readU32(bytes, 16), namesOffset = readU32(bytes, 24),
-                 namesSize = readU32(bytes, 28), rigbOffset = readU32(bytes, 32),
-                 rigbSize = readU32(bytes, 36);
-  const float units = readF32(bytes, 20);
+  if (bytes.size() < kHeaderSize)
+    return fail("the file has " + std::to_string(bytes.size()) + " bytes, fewer than the " +
+                std::to_string(kHeaderSize) + "-byte header");
+  const uint32_t fileSize = readU32(bytes, kFileSizeOffset);
   if (fileSize != bytes.size())
     return fail("the header declares " + std::to_string(fileSize) + " bytes but the file has " +
-                std::to_string(bytes.size()));
+                std::to_string(bytes.size()) +
+                (fileSize > bytes.size() ? ": it is cut short" : ""));
+  const uint32_t stored = readU32(bytes, kChecksumOffset);
+  const uint32_t computed = format::fileChecksum(bytes, kChecksumOffset);
+  if (computed != stored)
+    return fail("the file is damaged: its bytes give the checksum " + hex32(computed) +
+                ", not the " + hex32(stored) + " it stores (CRC-32C, at byte 12)");
+  if (bytes[7] != 0)
+    return fail("the reserved header byte is not zero");
+  std::string message;
+  if (!format::checkConvention(format::readConvention(bytes, kConventionOffset), message))
+    return fail(message + " (at byte " + std::to_string(kConventionOffset) + ")");
+  return CharacterLoadStatus{true, {}};
+}
+
+/// A joint name is a Maya node name: the bytes of a plug name (checkPlugName)
+/// without the attribute separator and the multi index brackets.
+bool checkJointName(std::string_view name, size_t &offset, std::string &message) {
+  if (!checkPlugName(name, offset, message)) {
+    if (message.rfind("plug name", 0) == 0)
+      message.replace(0, 4, "joint");
+    return false;
+  }
+  offset = name.find_first_of(".[]");
+  if (offset == std::string_view::npos)
+    return true;
+  message = "joint name '" + std::string(name) + "' has '" + name[offset] + "' at offset " +
+            std::to_string(offset) + "; a joint name is a node name, without . [ ]";
+  return false;
+}
+
+} // namespace
+
+CharacterLoadStatus Character::load(std::span<const uint8_t> bytes, Character &out) {
+  using namespace character_format;
+  out = Character();
+  if (CharacterLoadStatus header = checkHeader(bytes); !header.ok)
+    return header;
+  const uint32_t fileSize = readU32(bytes, kFileSizeOffset),
+                 jointCount = readU32(bytes, kJointCountOffset),
+                 animatedCount = readU32(bytes, kAnimatedCountOffset),
+                 namesOffset = readU32(bytes, kNamesOffset),
+                 namesSize = readU32(bytes, kNamesOffset + 4),
+                 rigbOffset = readU32(bytes, kProgramOffset),
+                 rigbSize = readU32(bytes, kProgramOffset + 4);
+  const float units = readF32(bytes, kUnitsOffset);
   if (!(std::isfinite(units) && units > 0))
     return fail("mayaUnitsPerEngineUnit is not a positive finite number");
   if (jointCount > kMaxJoints || animatedCount > jointCount)
@@ -185,8 +241,11 @@ CharacterLoadStatus Character::load(std::span<const uint8_t> bytes, Character &o
     c.nameBegin_[j] = nameBegin;
     c.nameLength_[j] = nameLength;
     std::string_view name = c.jointName(j);
-    if (name.find('.') != std::string_view::npos)
-      return fail(where + ": the name '" + std::string(name) + "' contains '.'");
+    size_t bad = 0;
+    std::string why;
+    if (!checkJointName(name, bad, why))
+      return fail(where + ": " + why + " (at byte " +
+                  std::to_string(size_t(namesOffset) + nameBegin + bad) + ")");
     if (!byName.emplace(name, j).second)
       return fail(where + ": the name '" + std::string(name) + "' is used by joint " +
                   std::to_string(byName[name]) + " too");

@@ -1,7 +1,9 @@
 //===- Program.cpp - the .rigb loader and its verifier ---------------------===//
 //
-// Reads the version-2 layout of docs/bytecode.md (rigc/Format.h) front to
-// back with a bounds-checked cursor, so no field is read before the check
+// Reads the version-3 layout of docs/bytecode.md (rigc/Format.h) front to
+// back with a bounds-checked cursor, after checking the file's size and
+// CRC-32C (so a damaged file is refused before its contents are read) and
+// its channel convention, so no field is read before the check
 // that it is inside the buffer, and every varint is checked for truncation,
 // overlong spelling and overflow. Counts are checked against the fewest bytes
 // their entries can take before anything is sized from them, so a huge count
@@ -11,6 +13,8 @@
 //
 //===----------------------------------------------------------------------===//
 #include "rigc/Program.h"
+
+#include "rigc/PlugName.h"
 
 #include <algorithm>
 #include <bit>
@@ -25,6 +29,8 @@ const char *loadErrorName(LoadError e) {
   case LoadError::BadMagic: return "bad-magic";
   case LoadError::UnsupportedVersion: return "unsupported-version";
   case LoadError::BadEndianness: return "bad-endianness";
+  case LoadError::BadChecksum: return "bad-checksum";
+  case LoadError::UnsupportedConvention: return "unsupported-convention";
   case LoadError::BadHeader: return "bad-header";
   case LoadError::CountTooLarge: return "count-too-large";
   case LoadError::BadPlug: return "bad-plug";
@@ -120,16 +126,19 @@ std::string hex32(uint32_t v) {
   return s;
 }
 
-} // namespace
-
-LoadStatus Program::load(std::span<const uint8_t> bytes, Program &out) {
-  out = Program();
+/// The fixed header, in the order that lets each check trust the one before:
+/// magic and version (every version keeps them in place, and the version says
+/// where everything else is), endianness (how to read the u32s), the declared
+/// size, the checksum over every other byte (so nothing after this point
+/// reads damaged bytes), the flags and the channel convention. Leaves `in`
+/// after the fixed header and sets `names` from the flags.
+LoadStatus readHeader(std::span<const uint8_t> bytes, Cursor &in, bool &names, uint32_t &checksum) {
   using namespace format;
-  Cursor in(bytes);
-  if (!in.has(kHeaderSize))
+  if (!in.has(kPreambleSize))
     return fail(LoadError::Truncated, "the file has " + std::to_string(bytes.size()) +
-                                          " bytes, fewer than the " + std::to_string(kHeaderSize) +
-                                          "-byte header");
+                                          " bytes, fewer than the " +
+                                          std::to_string(kPreambleSize) +
+                                          " bytes of magic, version, endianness and flags");
   for (uint8_t m : kMagic)
     if (in.u8() != m)
       return fail(LoadError::BadMagic, "not a .rigb file (the magic is not 'RIGB')");
@@ -143,10 +152,47 @@ LoadStatus Program::load(std::span<const uint8_t> bytes, Program &out) {
     return fail(LoadError::BadEndianness, "endianness flag " + std::to_string(endianness) +
                                               " is not 1 (little-endian)");
   const uint8_t flags = in.u8();
+  if (!in.has(kHeaderSize - kPreambleSize))
+    return fail(LoadError::Truncated, "the file has " + std::to_string(bytes.size()) +
+                                          " bytes, fewer than the " + std::to_string(kHeaderSize) +
+                                          "-byte header");
+  const uint32_t declaredSize = in.u32();
+  if (declaredSize > bytes.size())
+    return fail(LoadError::Truncated, "the header declares " + std::to_string(declaredSize) +
+                                          " bytes but the file has " +
+                                          std::to_string(bytes.size()) + ": it is cut short");
+  if (declaredSize < bytes.size())
+    return fail(LoadError::BadHeader, "the file has " + std::to_string(bytes.size()) +
+                                          " bytes, " + std::to_string(bytes.size() - declaredSize) +
+                                          " more than the " + std::to_string(declaredSize) +
+                                          " its header declares");
+  checksum = in.u32();
+  const uint32_t computed = fileChecksum(bytes, kChecksumOffset);
+  if (computed != checksum)
+    return fail(LoadError::BadChecksum, "the file is damaged: its bytes give the checksum " +
+                                            hex32(computed) + ", not the " + hex32(checksum) +
+                                            " it stores (CRC-32C, at byte 12)");
   if ((flags & ~kKnownFlags) != 0)
     return fail(LoadError::BadHeader, "header flags " + std::to_string(flags) +
                                           " set bits other than 1 (plug names)" + atOffset(7));
-  const bool names = (flags & kFlagPlugNames) != 0;
+  names = (flags & kFlagPlugNames) != 0;
+  std::string message;
+  if (!checkConvention(readConvention(bytes, in.offset()), message))
+    return fail(LoadError::UnsupportedConvention, message + atOffset(kConventionOffset));
+  in.take(4);
+  return {};
+}
+
+} // namespace
+
+LoadStatus Program::load(std::span<const uint8_t> bytes, Program &out) {
+  out = Program();
+  using namespace format;
+  Cursor in(bytes);
+  bool names = false;
+  uint32_t checksum = 0;
+  if (LoadStatus header = readHeader(bytes, in, names, checksum); !header.ok())
+    return header;
   uint32_t plugCount = 0, expressionCount = 0;
   size_t at = in.offset();
   if (VarintStatus st = in.varint(plugCount); st != VarintStatus::Ok)
@@ -174,6 +220,7 @@ LoadStatus Program::load(std::span<const uint8_t> bytes, Program &out) {
 
   Program p;
   p.hasPlugNames_ = names;
+  p.checksum_ = checksum;
   // Plug table: names (the hash is computed) or hashes alone.
   p.plugHashes_.resize(plugCount);
   if (names) {
@@ -201,7 +248,15 @@ LoadStatus Program::load(std::span<const uint8_t> bytes, Program &out) {
       return fail(LoadError::Truncated, where + ": its " + std::to_string(length) +
                                             "-byte name runs past the end of the file" +
                                             atOffset(at));
+    const size_t nameOffset = in.offset();
     auto name = in.take(length);
+    // Names reach JSON writers, terminals and engines' lookups: only the
+    // bytes a plug name may hold (a checksum matches a hostile file too).
+    size_t bad = 0;
+    std::string why;
+    if (!checkPlugName(std::string_view(reinterpret_cast<const char *>(name.data()), name.size()),
+                       bad, why))
+      return fail(LoadError::BadPlug, where + ": " + why + atOffset(nameOffset + bad));
     p.nameBegin_[i] = static_cast<uint32_t>(p.names_.size());
     p.nameLength_[i] = length;
     p.names_.append(name.begin(), name.end());

@@ -6,8 +6,10 @@
 // rotateOrder / scale), the animation-to-render remap table, the units, the
 // map from each joint channel to its plug in the rig program's plug table,
 // and the unchanged .rigb bytes of the rig program itself. Character::load
-// verifies every count, offset and index (and the embedded .rigb with
-// Program::load) and never trusts the file.
+// checks the file's size and CRC-32C before anything else, then the channel
+// convention of its bind channels, then verifies every count, offset, index
+// and joint name (and the embedded .rigb with Program::load) and never
+// trusts the file.
 //
 // A pose job (Character::evaluate) is the talk's runtime step, after
 // animation blending and before skinning:
@@ -55,8 +57,18 @@ class ThreadPool;
 
 namespace character_format {
 inline constexpr uint8_t kMagic[4] = {'R', 'I', 'G', 'C'};
-inline constexpr uint16_t kVersion = 1;
-inline constexpr size_t kHeaderSize = 40;
+// Layout in docs/rig-format.md: the header's fixed fields, by offset.
+inline constexpr uint16_t kVersion = 2;
+inline constexpr size_t kPreambleSize = 8;      ///< magic, version, endianness, reserved byte
+inline constexpr size_t kFileSizeOffset = 8;    ///< u32
+inline constexpr size_t kChecksumOffset = 12;   ///< u32 CRC-32C of every other byte
+inline constexpr size_t kConventionOffset = 16; ///< u8[4]: the bind channels' format::ChannelConvention
+inline constexpr size_t kJointCountOffset = 20;
+inline constexpr size_t kAnimatedCountOffset = 24;
+inline constexpr size_t kUnitsOffset = 28;      ///< f32 mayaUnitsPerEngineUnit
+inline constexpr size_t kNamesOffset = 32;      ///< u32 offset, u32 size
+inline constexpr size_t kProgramOffset = 40;    ///< u32 offset, u32 size
+inline constexpr size_t kHeaderSize = 48;
 inline constexpr size_t kJointRecordSize = 104;
 inline constexpr uint32_t kMaxJoints = 1u << 16;
 inline constexpr uint32_t kNoIndex = ~0u;

@@ -3,8 +3,9 @@
 // What the compiler's writer (backend/RigFile.cpp) and the runtime's loader
 // (rigc/Program.h) must agree on: the file's magic, version and layout,
 // the limits the verifier enforces, the per-byte node table generated from
-// rigc/Opcodes.def, the plug-name hash, and the check of one expression's
-// code. docs/bytecode.md describes every byte; this header is the same thing
+// rigc/Opcodes.def, the plug-name hash, the check of one expression's code,
+// and what the .rigc shares with the .rigb: the CRC-32C checksum and the
+// channel convention. docs/bytecode.md describes every byte; this header is the same thing
 // as code. Standard library only.
 //
 //===----------------------------------------------------------------------===//
@@ -20,15 +21,19 @@
 
 namespace rigc::format {
 
-// File layout, version 2 (docs/bytecode.md "File layout" has every byte).
+// File layout, version 3 (docs/bytecode.md "File layout" has every byte).
 // Compact and sequential: nothing is aligned and nothing points anywhere, so
 // every section's position follows from the bytes before it, and everything
 // the loader can recompute (plug hashes when names are stored, code depths,
-// offsets, the file size) is left out.
+// offsets) is left out. The file size and a checksum are stored, so a file
+// cut short or damaged anywhere is refused before its contents are read.
 //
-//   header   u8[4] magic 'RIGB', u16 version (2), u8 endianness flag (1),
+//   header   u8[4] magic 'RIGB', u16 version (3), u8 endianness flag (1),
 //            u8 flags (bit 0: plug names stored; other bits 0),
-//            varint plug count P, varint expression count E
+//            u32 file size, u32 CRC-32C of every byte of the file but these
+//            four, u8[4] the channel convention (angle, distance and time
+//            unit, plug naming; kConvention), varint plug count P, varint
+//            expression count E
 //   plugs    P entries, sorted bytewise by name: with names, varint length L
 //            (1..1024) and L name bytes (the FNV-1a hash is computed); without,
 //            the u32 FNV-1a hash alone
@@ -44,9 +49,14 @@ namespace rigc::format {
 // overlong (no final 0x00 group after the first byte), never above 2^32-1.
 // Multi-byte fixed fields (u16, u32, f32) are little-endian.
 inline constexpr uint8_t kMagic[4] = {'R', 'I', 'G', 'B'};
-inline constexpr uint16_t kVersion = 2;
+inline constexpr uint16_t kVersion = 3;
 inline constexpr uint8_t kLittleEndian = 1;       ///< the only endianness flag accepted
-inline constexpr size_t kHeaderSize = 8;          ///< the fixed part: magic, version, endianness, flags
+/// The bytes every version keeps in place: magic, version, endianness, flags.
+inline constexpr size_t kPreambleSize = 8;
+inline constexpr size_t kFileSizeOffset = 8;      ///< u32: the whole file, header included
+inline constexpr size_t kChecksumOffset = 12;     ///< u32 CRC-32C of every other byte
+inline constexpr size_t kConventionOffset = 16;   ///< u8[4]: a ChannelConvention
+inline constexpr size_t kHeaderSize = 20;         ///< the fixed part, before the two counts
 inline constexpr uint8_t kFlagPlugNames = 1;      ///< header flags bit 0: plug names are stored
 inline constexpr uint8_t kKnownFlags = kFlagPlugNames;
 inline constexpr size_t kMaxVarintBytes = 5;      ///< a 32-bit LEB128
@@ -136,6 +146,107 @@ inline void appendVarint(std::vector<uint8_t> &out, uint32_t v) {
   }
   out.push_back(uint8_t(v));
 }
+
+// The checksum: CRC-32C (Castagnoli; iSCSI, ext4, SCTP), reflected polynomial
+// 0x82F63B78, initial value and final xor 0xFFFFFFFF; crc32c("123456789") is
+// 0xE3069283. Chosen over zlib's CRC-32 for its error detection at the sizes
+// rigs have (Koopman, "32-Bit Cyclic Redundancy Codes for Internet
+// Applications", 2002): every error of up to 3 bits in any file under
+// 256 MiB, and of up to 5 bits in one under 655 bytes, where zlib's detects
+// 3-bit errors only up to 11 KiB; like every 32-bit CRC it detects every burst of up to 32
+// bits (so every changed byte) and all but 2^-32 of other damage. It guards
+// against damage, not forgery: anyone can recompute it, so the loader goes
+// on to verify everything else as before. A cryptographic hash would add
+// nothing against damage and, unkeyed, nothing against forgery.
+namespace detail {
+constexpr std::array<uint32_t, 256> buildCrc32cTable() {
+  std::array<uint32_t, 256> t{};
+  for (uint32_t n = 0; n < 256; ++n) {
+    uint32_t c = n;
+    for (int k = 0; k < 8; ++k)
+      c = (c & 1) ? (c >> 1) ^ 0x82F63B78u : c >> 1;
+    t[n] = c;
+  }
+  return t;
+}
+inline constexpr std::array<uint32_t, 256> kCrc32cTable = buildCrc32cTable();
+} // namespace detail
+
+/// CRC-32C of `bytes`, continuing from `crc` (the CRC of the bytes before
+/// them; 0 for none), as zlib's crc32(crc, buf, len) continues.
+constexpr uint32_t crc32c(std::span<const uint8_t> bytes, uint32_t crc = 0) {
+  crc = ~crc;
+  for (uint8_t b : bytes)
+    crc = detail::kCrc32cTable[(crc ^ b) & 0xFF] ^ (crc >> 8);
+  return ~crc;
+}
+
+/// The checksum a file stores at `checksumOffset`: the CRC-32C of every
+/// byte but the four of the checksum itself. Precondition: the file has
+/// at least checksumOffset + 4 bytes.
+constexpr uint32_t fileChecksum(std::span<const uint8_t> file, size_t checksumOffset) {
+  return crc32c(file.subspan(checksumOffset + 4), crc32c(file.first(checksumOffset)));
+}
+
+/// The last step of writing a .rigb or a .rigc: stores the file's size (u32)
+/// at `sizeOffset`, then fileChecksum at `checksumOffset`, little-endian.
+/// Precondition: the file is shorter than 2^32 bytes and both fields are
+/// inside it.
+inline void sealFile(std::vector<uint8_t> &file, size_t sizeOffset, size_t checksumOffset) {
+  auto put = [&](size_t at, uint32_t v) {
+    for (int k = 0; k < 4; ++k)
+      file[at + k] = uint8_t(v >> (8 * k));
+  };
+  put(sizeOffset, uint32_t(file.size()));
+  put(checksumOffset, fileChecksum(file, checksumOffset));
+}
+
+// The channel convention: what a file's channels hold, one byte per quantity,
+// stored in the .rigb header and in the .rigc header (the bind channels). A
+// file is evaluated only under the convention it was compiled for, so a
+// runtime refuses every value but kConvention's rather than guess. Each
+// quantity has its own numbering, so a later convention (say, rigs whose
+// angles are radians) is one more value of one field: a runtime that can
+// convert accepts it, every older runtime refuses it by name, and the
+// layout, so the format version, stays. 0 is never a valid value.
+enum class AngleUnit : uint8_t { Degrees = 1, Radians = 2 };
+/// Maya's linear units (`currentUnit -l`), centimetres first.
+enum class DistanceUnit : uint8_t {
+  Centimetres = 1, Millimetres, Metres, Kilometres, Inches, Feet, Yards, Miles
+};
+/// `time` in seconds; `frame` is always in frames.
+enum class TimeUnit : uint8_t { Seconds = 1 };
+/// Plug names in their canonical long spelling (`translateX`, never `tx`).
+enum class PlugNaming : uint8_t { CanonicalLong = 1 };
+
+struct ChannelConvention {
+  uint8_t angle = 0, distance = 0, time = 0, plugNames = 0;
+  friend constexpr bool operator==(const ChannelConvention &, const ChannelConvention &) = default;
+};
+
+/// rigc's one convention: angles in degrees, distances in centimetres, time in
+/// seconds (`frame` in frames), canonical long plug names. Every file rigc
+/// writes holds it, and this runtime evaluates nothing else.
+inline constexpr ChannelConvention kConvention = {uint8_t(AngleUnit::Degrees),
+                                                  uint8_t(DistanceUnit::Centimetres),
+                                                  uint8_t(TimeUnit::Seconds),
+                                                  uint8_t(PlugNaming::CanonicalLong)};
+
+/// The four convention bytes at `at` (the caller checked they are there).
+inline ChannelConvention readConvention(std::span<const uint8_t> file, size_t at) {
+  return {file[at], file[at + 1], file[at + 2], file[at + 3]};
+}
+
+/// "angles in degrees, distances in centimetres, time in seconds (frame in
+/// frames), plug names in their canonical long spelling"; an unknown value
+/// reads e.g. "angles in unit 7 (unknown to this runtime)".
+std::string describeConvention(const ChannelConvention &c);
+
+/// Checks a file's convention against kConvention. On a mismatch returns
+/// false and a message saying what the file holds and what this runtime
+/// expects, e.g. "the file's channels hold angles in radians; this runtime
+/// expects angles in degrees (rigc's convention: ...)".
+bool checkConvention(const ChannelConvention &file, std::string &message);
 
 /// What checkCode measured.
 struct CodeShape {

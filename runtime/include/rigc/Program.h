@@ -1,12 +1,16 @@
 //===- Program.h - a verified .rigb rig, and the two VMs that run it -------===//
 //
-// An engine loads a .rigb buffer once with Program::load. The loader verifies
-// everything a malicious or damaged file could get wrong (magic, version,
-// endianness, flags, every varint, count, length and index, the plug names
-// and the uniqueness of their hashes, each expression's code via
-// format::checkCode, both depth limits, dependency order, duplicate outputs)
-// and refuses a bad buffer with a LoadError and a message. After that the
-// evaluators run without any check.
+// An engine loads a .rigb buffer once with Program::load. The loader first
+// checks what says how to read the file (magic, version, endianness), its
+// declared size and its checksum, so a damaged file is refused before any of
+// its contents is interpreted; then the channel convention (a file compiled
+// for other units is refused, not guessed at); then everything a malicious
+// file could still get wrong with a matching checksum (flags, every varint,
+// count, length and index, every plug name by rigc::checkPlugName and the
+// uniqueness of their hashes, each expression's code via format::checkCode,
+// both depth limits, dependency order, duplicate outputs). A bad buffer is
+// refused with a LoadError and a message. After that the evaluators run
+// without any check.
 //
 // A file may leave the plug names out (`rigc compile --plug-names=strip`):
 // then plugName() is empty, and findPlug(name) still works, by the name's
@@ -43,13 +47,15 @@ namespace rigc {
 
 enum class LoadError : uint8_t {
   None = 0,
-  Truncated,          ///< the buffer ends before a section it declares
+  Truncated,          ///< shorter than its header or its declared size, or a section runs past the end
   BadMagic,
   UnsupportedVersion,
   BadEndianness,
-  BadHeader,          ///< unknown flags, a bad header varint, bytes after the last record
+  BadChecksum,        ///< the bytes do not match the stored CRC-32C: the file is damaged
+  UnsupportedConvention, ///< the channels hold other units (or plug spellings) than this runtime's
+  BadHeader,          ///< longer than declared, unknown flags, a bad header varint, bytes after the last record
   CountTooLarge,      ///< a count exceeds a limit or cannot fit in the buffer
-  BadPlug,            ///< a name empty or too long, a bad length varint, a duplicate hash
+  BadPlug,            ///< a name that checkPlugName refuses, a bad length varint, a duplicate hash
   BadExpression,      ///< a bad record varint, a plug index out of range, an init not canonical
   BadCode,            ///< not one well-formed tree of known nodes within the limits
   NotInDependencyOrder, ///< an expression reads a plug written by itself or a later one
@@ -90,6 +96,8 @@ public:
   uint32_t plugHash(uint32_t plug) const { return plugHashes_[plug]; }
   /// True when the file stores plug names (the header's kFlagPlugNames).
   bool hasPlugNames() const { return hasPlugNames_; }
+  /// The CRC-32C the file stores (and its bytes matched).
+  uint32_t checksum() const { return checksum_; }
   /// The index of the plug called `name`, or kNoPlug. Without stored names
   /// it matches the name's hash (unique within a file).
   uint32_t findPlug(std::string_view name) const;
@@ -137,6 +145,7 @@ private:
   std::vector<uint32_t> byHash_;                 ///< plug indices sorted by hash, for findPlugByHash
   std::vector<uint8_t> plugWritten_;
   bool hasPlugNames_ = false;
+  uint32_t checksum_ = 0;
   unsigned maxRecursionDepth_ = 0, maxStackDepth_ = 0;
 };
 

@@ -18,6 +18,7 @@
 #include "ir/IR.h"
 #include "passes/PassManager.h"
 #include "rigc/Format.h"
+#include "test/support/Crc32c.h"
 
 #include <gtest/gtest.h>
 
@@ -251,7 +252,22 @@ TEST(BytecodeLimits, SharedValuesUnfoldButAHugeTreeIsRefusedQuickly) {
   EncodedExpression e;
   std::string error;
   EXPECT_FALSE(backend::encodeOutput(f, 0, e, error));
-  EXPECT_NE(error.find("nodes"), std::string::npos) << error;
+  // 2^41 - 1 nodes (x_k has 1 + 2 * |x_(k-1)|), past the 10^12 at which the
+  // count stops: printed as a bound, not as the saturated sum.
+  EXPECT_EQ(error, "expression '@dag': output 0 unfolds to more than 1000000000000 nodes; at "
+                   "most 65535 bytes of code fit in one expression");
+  // 20 levels: 2^21 - 1 = 2097151 nodes, counted exactly.
+  Function h;
+  h.name = "dag20";
+  h.inputs.resize(1);
+  FunctionBuilder hb(h);
+  ValueId u = hb.input(0);
+  for (int k = 0; k < 20; ++k)
+    u = hb.op(Op::Mul, {u, u});
+  h.outputs.push_back({"", 0, u});
+  EXPECT_FALSE(backend::encodeOutput(h, 0, e, error));
+  EXPECT_EQ(error, "expression '@dag20': output 0 unfolds to 2097151 nodes; at most 65535 bytes "
+                   "of code fit in one expression");
   // Three levels unfold to 15 nodes: mul(mul(mul(i,i),mul(i,i)),mul(...)).
   Function g;
   g.inputs.resize(1);
@@ -290,7 +306,10 @@ TEST(BytecodeLimits, ConstantTableLimit) {
     if (ok)
       EXPECT_EQ(e.constants.size(), 256u);
     else
-      EXPECT_NE(error.find("constant 256"), std::string::npos) << error;
+      EXPECT_NE(error.find("output 0 uses 257 distinct constants; at most 256 fit in one "
+                           "expression"),
+                std::string::npos)
+          << error;
   }
 }
 
@@ -409,7 +428,7 @@ TEST(RigFile, SizesOfTheSeedRig) {
   // Fusion and constant folding only shrink the code.
   EXPECT_LT(o1.codeBytes, o0.codeBytes);
   EXPECT_LE(o2.codeBytes, o1.codeBytes);
-  // 62 plugs and 36 expressions: header 8 + two one-byte counts. Every name is
+  // 62 plugs and 36 expressions: header 20 + two one-byte counts. Every name is
   // shorter than 128 bytes (a one-byte length) and every plug index below 128
   // (a one-byte varint), so the plug table is one byte per plug kept, or 4
   // (the hash) stripped, and each record 4 bytes of varints, 4 more when
@@ -432,14 +451,14 @@ TEST(RigFile, SizesOfTheSeedRig) {
   EXPECT_LT(pool, o1.constants); // the rig shares constants
   EXPECT_EQ(p.plugCount(), 62u);
   EXPECT_EQ(p.expressionCount(), 36u);
-  EXPECT_EQ(o1.headerBytes, 10u);
+  EXPECT_EQ(o1.headerBytes, 22u);
   EXPECT_EQ(o1.plugTableBytes, 62u);
   EXPECT_EQ(o1.nameBytes, names);
   EXPECT_EQ(o1.recordBytes, 36u * 4 + 4 * inits);
   EXPECT_EQ(o1.inputBytes, inputs);
   EXPECT_EQ(o1.constantBytes, 1 + 4 * pool);
   EXPECT_EQ(o1.constantIndexBytes, o1.constants);
-  EXPECT_EQ(b1.size(), 10 + 62 + names + 1 + 4 * pool + 36 * 4 + 4 * inits + inputs + o1.constants +
+  EXPECT_EQ(b1.size(), 22 + 62 + names + 1 + 4 * pool + 36 * 4 + 4 * inits + inputs + o1.constants +
                            o1.codeBytes);
   EXPECT_EQ(stripped.plugTableBytes, 62u * 4);
   EXPECT_EQ(stripped.nameBytes, 0u);
@@ -463,6 +482,81 @@ TEST(RigFile, SizesOfTheSeedRig) {
               big.maxCodeLength);
 }
 
+TEST(RigFile, CrcTestVectors) {
+  // The published CRC-32C check value, and RFC 3720 B.4's vectors (32 bytes
+  // of zeros, of 0xFF, ascending 0..31, descending 31..0), for both the
+  // runtime's table-driven crc32c and the tests' bitwise one.
+  auto check = [](std::vector<uint8_t> data, uint32_t expected) {
+    EXPECT_EQ(format::crc32c(data), expected);
+    EXPECT_EQ(rigc::testing::bitwiseCrc32c(data.data(), data.size()), expected);
+    EXPECT_EQ(rigc::testing::fastCrc32c(data.data(), data.size()), expected);
+    // Continuing over a split gives the same CRC.
+    std::span<const uint8_t> all(data);
+    EXPECT_EQ(format::crc32c(all.subspan(5), format::crc32c(all.first(5))), expected);
+  };
+  check({'1', '2', '3', '4', '5', '6', '7', '8', '9'}, 0xE3069283u);
+  check(std::vector<uint8_t>(32, 0x00), 0x8A9136AAu);
+  check(std::vector<uint8_t>(32, 0xFF), 0x62A8AB43u);
+  std::vector<uint8_t> up(32), down(32);
+  for (int k = 0; k < 32; ++k) {
+    up[k] = uint8_t(k);
+    down[k] = uint8_t(31 - k);
+  }
+  check(up, 0x46DD794Eu);
+  check(down, 0x113FDB5Cu);
+  EXPECT_EQ(format::crc32c({}), 0u);
+}
+
+TEST(RigFile, TheHeader) {
+  // docs/bytecode.md "Header": 'RIGB', version 3, little-endian, flags 1
+  // (names), the file size, the CRC-32C of every byte but its own four
+  // (computed bit by bit here), the convention 1 1 1 1 (degrees,
+  // centimetres, seconds, canonical long names), then the two counts.
+  for (bool names : {true, false}) {
+    std::vector<uint8_t> file = seedRigFile(1, nullptr, 0, names);
+    ASSERT_GE(file.size(), 22u);
+    EXPECT_EQ(std::vector<uint8_t>(file.begin(), file.begin() + 8),
+              (std::vector<uint8_t>{'R', 'I', 'G', 'B', 3, 0, 1, uint8_t(names ? 1 : 0)}));
+    auto u32At = [&](size_t at) {
+      return uint32_t(file[at]) | uint32_t(file[at + 1]) << 8 | uint32_t(file[at + 2]) << 16 |
+             uint32_t(file[at + 3]) << 24;
+    };
+    EXPECT_EQ(u32At(8), file.size());
+    EXPECT_EQ(u32At(12), rigc::testing::fileCrc32c(file, 12));
+    EXPECT_EQ(std::vector<uint8_t>(file.begin() + 16, file.begin() + 20),
+              (std::vector<uint8_t>{1, 1, 1, 1}));
+    EXPECT_EQ(file[20], 62); // plugs
+    EXPECT_EQ(file[21], 36); // expressions
+    Program p;
+    ASSERT_TRUE(Program::load(file, p).ok());
+    EXPECT_EQ(p.checksum(), u32At(12));
+  }
+}
+
+TEST(RigFile, TheWriterChecksPlugNames) {
+  // A module built another way than by a reader (IR text, code) may hold any
+  // name: the writer refuses what the loader would (rigc::checkPlugName),
+  // with its message, rather than write a file nobody can load.
+  const std::pair<std::string, std::string> cases[] = {
+      {"A\xFF.tx", "plug name 'A\\xFF.tx' has byte 0xFF at offset 1; plug names are ASCII letters, "
+                   "digits and _ : | . [ ]"},
+      {"", "empty plug name"},
+      {std::string(1025, 'a'), "plug name '" + std::string(77, 'a') +
+                                   "...' is 1025 bytes long; at most 1024 fit"}};
+  for (const auto &[name, message] : cases) {
+    std::vector<EncodedExpression> records(1);
+    records[0].outputPlug = name;
+    records[0].constants = {1.0f};
+    records[0].code = bytes({0x10});
+    SourceManager sm;
+    std::ostringstream text;
+    DiagnosticEngine diag(sm, text);
+    std::vector<uint8_t> file;
+    EXPECT_FALSE(backend::serializeRig(records, file, diag));
+    EXPECT_EQ(text.str(), "rigc: error: " + message + "\n");
+  }
+}
+
 TEST(RigFile, TheRecordOfExampleA) {
   // Expression A is the file's first record (nothing drives it). Its bytes by
   // hand: output plug, (4 inputs << 1 | has-init) = 9, 5 constants, 13 code
@@ -471,7 +565,7 @@ TEST(RigFile, TheRecordOfExampleA) {
   std::vector<uint8_t> file = seedRigFile(1);
   Program p;
   ASSERT_TRUE(Program::load(file, p).ok());
-  size_t at = 10;
+  size_t at = 22; // the 20-byte header and two one-byte counts
   for (uint32_t i = 0; i < p.plugCount(); ++i)
     at += 1 + p.plugName(i).size();
   // The pool: a one-byte size (fewer than 128 constants), then float32s.
@@ -524,8 +618,8 @@ TEST(RigFile, ThePoolPutsTheMostUsedConstantFirst) {
   ASSERT_TRUE(backend::serializeRig(records, file, diag, &stats)) << text.str();
   EXPECT_EQ(stats.constantBytes, 13u);
   EXPECT_EQ(stats.constantIndexBytes, 6u);
-  // Header 10, plugs o0..o2 (1 + 2 each), then the pool.
-  const size_t pool = 10 + 3 * 3;
+  // Header 20 + two one-byte counts, plugs o0..o2 (1 + 2 each), then the pool.
+  const size_t pool = 22 + 3 * 3;
   ASSERT_EQ(file.at(pool), 3);
   auto entry = [&](unsigned k) {
     uint32_t bits = 0;

@@ -8,6 +8,7 @@
 #include "ir/Verifier.h"
 #include "rigc/Character.h"
 #include "rigc/ThreadPool.h"
+#include "test/support/Crc32c.h"
 
 #include <gtest/gtest.h>
 
@@ -229,18 +230,96 @@ uint32_t u32At(const std::vector<uint8_t> &b, size_t at) {
 void setU32(std::vector<uint8_t> &b, size_t at, uint32_t v) { std::memcpy(b.data() + at, &v, 4); }
 } // namespace
 
-TEST(Character, CorruptFilesAreRefused) {
+TEST(Character, TheHeader) {
+  // docs/rig-format.md: 'RIGC', version 2, little-endian, a zero byte, the
+  // file size, the CRC-32C of every byte but its own four (computed bit by
+  // bit here), the convention 1 1 1 1, then the counts and sections.
+  const std::vector<uint8_t> b = buildCharacter(chainRig(), kChainExpressions);
+  ASSERT_GE(b.size(), character_format::kHeaderSize);
+  EXPECT_EQ(std::vector<uint8_t>(b.begin(), b.begin() + 8),
+            (std::vector<uint8_t>{'R', 'I', 'G', 'C', 2, 0, 1, 0}));
+  EXPECT_EQ(u32At(b, 8), b.size());
+  EXPECT_EQ(u32At(b, 12), rigc::testing::fileCrc32c(b, 12));
+  EXPECT_EQ(std::vector<uint8_t>(b.begin() + 16, b.begin() + 20), (std::vector<uint8_t>{1, 1, 1, 1}));
+  EXPECT_EQ(u32At(b, 20), 4u); // joints
+  EXPECT_EQ(u32At(b, 24), 2u); // animated
+  float units;
+  std::memcpy(&units, b.data() + 28, 4);
+  EXPECT_EQ(units, 100.0f);
+  // The joint records (104 bytes each) and the remap table (4 per animated
+  // joint) follow the 48-byte header; the names start there.
+  EXPECT_EQ(u32At(b, 32), 48u + 4 * 104 + 2 * 4);
+  EXPECT_EQ(u32At(b, 36), std::string("RootArmHelper1Helper2").size());
+  // The embedded .rigb runs to the end of the file and is itself sealed.
+  const uint32_t program = u32At(b, 40), programSize = u32At(b, 44);
+  EXPECT_EQ(program % 4, 0u);
+  EXPECT_EQ(program + programSize, b.size());
+  const std::vector<uint8_t> rigb(b.begin() + program, b.end());
+  EXPECT_EQ(u32At(rigb, 12), rigc::testing::fileCrc32c(rigb, 12));
+}
+
+TEST(Character, EveryDamageIsRefusedByItsSizeOrChecksum) {
   const std::vector<uint8_t> good = buildCharacter(chainRig(), kChainExpressions);
   Character c;
   ASSERT_TRUE(Character::load(good, c).ok);
-
-  // Every truncation.
   for (size_t n = 0; n < good.size(); ++n) {
     std::vector<uint8_t> cut(good.begin(), good.begin() + long(n));
-    EXPECT_FALSE(Character::load(cut, c).ok) << "truncated to " << n;
+    CharacterLoadStatus s = Character::load(cut, c);
+    EXPECT_FALSE(s.ok) << "truncated to " << n;
     EXPECT_EQ(c.jointCount(), 0u);
+    if (n >= character_format::kHeaderSize) {
+      EXPECT_EQ(s.message, "the header declares " + std::to_string(good.size()) +
+                               " bytes but the file has " + std::to_string(n) + ": it is cut short");
+    }
   }
+  // Every byte changed three ways and every bit flipped: the bytes before the
+  // checksum by what they say, every other byte by the checksum.
+  auto expectRefused = [&](size_t i, const std::vector<uint8_t> &b) {
+    CharacterLoadStatus s = Character::load(b, c);
+    ASSERT_FALSE(s.ok) << "byte " << i;
+    const char *expected = i < 4    ? "magic"
+                           : i < 6  ? "version"
+                           : i == 6 ? "endianness"
+                           : i >= 8 && i < 12 ? "the header declares"
+                                              : "the file is damaged: its bytes give the checksum";
+    EXPECT_NE(s.message.find(expected), std::string::npos) << "byte " << i << ": " << s.message;
+  };
+  for (size_t i = 0; i < good.size(); ++i) {
+    for (uint8_t delta : {uint8_t(1), uint8_t(0x80), uint8_t(0xFF)}) {
+      std::vector<uint8_t> b = good;
+      b[i] = uint8_t(b[i] + delta);
+      expectRefused(i, b);
+    }
+    for (int bit = 0; bit < 8; ++bit) {
+      std::vector<uint8_t> b = good;
+      b[i] ^= uint8_t(1u << bit);
+      expectRefused(i, b);
+    }
+  }
+}
+
+TEST(Character, AnotherConventionIsRefused) {
+  std::vector<uint8_t> b = buildCharacter(chainRig(), kChainExpressions);
+  b[character_format::kConventionOffset] = 2; // angles in radians
+  rigc::testing::sealFile(b);
+  Character c;
+  CharacterLoadStatus s = Character::load(b, c);
+  EXPECT_FALSE(s.ok);
+  EXPECT_EQ(s.message, "the file's channels hold angles in radians; this runtime expects angles in "
+                       "degrees (rigc's convention: angles in degrees, distances in centimetres, "
+                       "time in seconds (frame in frames) and plug names in their canonical long "
+                       "spelling) (at byte 16)");
+  EXPECT_EQ(c.jointCount(), 0u);
+}
+
+TEST(Character, CorruptFilesAreRefused) {
+  // Damage made by someone who then fixes the size and the checksum
+  // (sealFile, with the tests' own CRC-32C): the loader's other checks.
+  const std::vector<uint8_t> good = buildCharacter(chainRig(), kChainExpressions);
+  Character c;
+  ASSERT_TRUE(Character::load(good, c).ok);
   auto refused = [&](std::vector<uint8_t> bad, const char *expect) {
+    rigc::testing::sealFile(bad);
     CharacterLoadStatus s = Character::load(bad, c);
     EXPECT_FALSE(s.ok) << expect;
     EXPECT_NE(s.message.find(expect), std::string::npos) << s.message;
@@ -253,7 +332,10 @@ TEST(Character, CorruptFilesAreRefused) {
   b[4] = 9;
   refused(b, "version");
   b = good;
-  setU32(b, 12, 0xFFFFFFFFu); // joint count
+  b[7] = 1;
+  refused(b, "reserved header byte");
+  b = good;
+  setU32(b, 20, 0xFFFFFFFFu); // joint count
   refused(b, "exceed");
   b = good;
   setU32(b, joint0 + 2 * rec + 8, 3); // Helper1's parent: a later joint
@@ -278,8 +360,11 @@ TEST(Character, CorruptFilesAreRefused) {
   setU32(b, joint0 + rec + 4, 100000); // name length
   refused(b, "name");
   b = good;
-  b[u32At(good, 32)] = 'X'; // the embedded .rigb's magic
+  b[u32At(good, 40)] = 'X'; // the embedded .rigb's magic
   refused(b, "embedded rig program");
+  b = good;
+  b[u32At(good, 40) + 30] ^= 1; // a byte inside the embedded .rigb: its own checksum
+  refused(b, "the embedded rig program is refused: bad-checksum");
   b = good;
   // Unmap Arm.rotateZ, which the rig reads.
   setU32(b, joint0 + rec + 68 + 5 * 4, ~0u);
@@ -288,11 +373,20 @@ TEST(Character, CorruptFilesAreRefused) {
   float nan = std::nanf("");
   std::memcpy(b.data() + joint0 + rec + 20, &nan, 4);
   refused(b, "not finite");
-
-  // Every single-byte change either loads or is refused: never a crash.
-  for (size_t i = 0; i < good.size(); ++i) {
-    b = good;
-    b[i] ^= 0x5A;
-    (void)Character::load(b, c);
-  }
+  // Joint names: "RootArmHelper1Helper2" from the names offset; Arm is 4..6.
+  const size_t names = u32At(good, 32);
+  b = good;
+  b[names + 5] = 0xFF;
+  rigc::testing::sealFile(b);
+  CharacterLoadStatus s = Character::load(b, c);
+  EXPECT_FALSE(s.ok);
+  EXPECT_EQ(s.message, "joint 1 (record at byte 152): joint name 'A\\xFFm' has byte 0xFF at "
+                       "offset 1; plug names are ASCII letters, digits and _ : | . [ ] (at byte " +
+                           std::to_string(names + 5) + ")");
+  b = good;
+  b[names + 5] = '[';
+  refused(b, "joint name 'A[m' has '[' at offset 1; a joint name is a node name, without . [ ]");
+  b = good;
+  b[names + 5] = '.';
+  refused(b, "has '.' at offset 1");
 }

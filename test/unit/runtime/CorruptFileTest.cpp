@@ -2,19 +2,26 @@
 //
 // A valid file with chained expressions, a compare-and-select, a general
 // select and wide leaves, written with and without plug names, is cut at
-// every length and has every byte replaced by every other value: each result
-// is either refused with an error code and a message, or loads and then
-// evaluates on both VMs (under the sanitizer build, without any invalid
-// access). Small files spelled byte by byte here, following docs/bytecode.md,
-// check that the right error, with its message and byte offset, is reported
-// for version, magic, endianness, flags, huge counts, every kind of bad varint
-// (overlong, over 32 bits, truncated), names, duplicate hashes, the constant
-// pool, record fields, the init spelling, opcodes, dependency order and
-// duplicate outputs; the writer refuses two plugs with one hash.
+// every length, has every byte replaced by every other value and every bit
+// flipped: each result is refused, by its size or its checksum (or, for the
+// bytes read before the checksum, by its magic, version or endianness), so
+// nothing damaged ever loads. The same changes made by someone who then
+// fixes the size and the checksum (`sealed`, with the tests' own CRC-32C)
+// reach the verifier behind the checksum: each result is either refused with
+// an error code and a message, or loads and then evaluates on both VMs
+// (under the sanitizer build, without any invalid access). Small files
+// spelled byte by byte here, following docs/bytecode.md, check that the
+// right error, with its message and byte offset, is reported for version,
+// magic, endianness, size, checksum, convention, flags, huge counts, every
+// kind of bad varint (overlong, over 32 bits, truncated), names (their
+// length and their bytes), duplicate hashes, the constant pool, record
+// fields, the init spelling, opcodes, dependency order and duplicate
+// outputs; the writer refuses two plugs with one hash.
 //
 //===----------------------------------------------------------------------===//
 #include "backend/RigFile.h"
 #include "rigc/Program.h"
+#include "test/support/Crc32c.h"
 
 #include <gtest/gtest.h>
 
@@ -147,9 +154,24 @@ Bytes cat(std::initializer_list<Bytes> parts) {
   return out;
 }
 
-Bytes header(uint8_t flags, uint16_t version = format::kVersion) {
-  return {'R', 'I', 'G', 'B', uint8_t(version), uint8_t(version >> 8), 1, flags};
+/// The 20-byte header of docs/bytecode.md, the size and checksum fields zero
+/// (file() fills them in), with rigc's convention unless told otherwise.
+Bytes header(uint8_t flags, uint16_t version = format::kVersion,
+             Bytes convention = {1, 1, 1, 1}) {
+  return cat({{'R', 'I', 'G', 'B', uint8_t(version), uint8_t(version >> 8), 1, flags}, Bytes(8, 0),
+              convention});
 }
+
+/// `b` with its size and CRC-32C fields set as the writer sets them, by the
+/// tests' own CRC (test/support/Crc32c.h): what someone who damaged a file
+/// on purpose would do, to reach the checks behind the checksum.
+Bytes sealed(Bytes b) {
+  rigc::testing::sealFile(b, format::kFileSizeOffset, format::kChecksumOffset);
+  return b;
+}
+
+/// A hand-built file: its parts, sealed.
+Bytes file(std::initializer_list<Bytes> parts) { return sealed(cat(parts)); }
 
 Bytes le32(uint32_t v) { return {uint8_t(v), uint8_t(v >> 8), uint8_t(v >> 16), uint8_t(v >> 24)}; }
 Bytes f32(float v) { return le32(std::bit_cast<uint32_t>(v)); }
@@ -163,16 +185,16 @@ Bytes named(const std::string &name) { return cat({varint(uint32_t(name.size()))
 /// A constant pool of one entry, 2.0: its size and the float, 5 bytes.
 Bytes poolOf2() { return cat({{1}, f32(2.0f)}); }
 
-/// a.x = .c[0] with .c[0] = pool[0] = 2: one named plug, one record, 25
-/// bytes by hand: header 8, P 1, E 1, plug 1 + 3, pool 1 + 4, record varints
-/// 4 (output 0, no inputs and no init, 1 constant, 1 code byte), the pool
-/// index 1, code 1.
+/// a.x = .c[0] with .c[0] = pool[0] = 2: one named plug, one record, 37
+/// bytes by hand: header 20, P 1, E 1, plug 1 + 3, pool 1 + 4, record
+/// varints 4 (output 0, no inputs and no init, 1 constant, 1 code byte), the
+/// pool index 1, code 1.
 Bytes tinyNamed() {
-  return cat({header(format::kFlagPlugNames), {1, 1}, named("a.x"), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}});
+  return file({header(format::kFlagPlugNames), {1, 1}, named("a.x"), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}});
 }
-/// The same without names: the plug is its 4-byte hash, again 25 bytes.
+/// The same without names: the plug is its 4-byte hash, again 37 bytes.
 Bytes tinyStripped() {
-  return cat({header(0), {1, 1}, le32(format::fnv1a32("a.x")), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}});
+  return file({header(0), {1, 1}, le32(format::fnv1a32("a.x")), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}});
 }
 
 } // namespace
@@ -201,7 +223,7 @@ TEST(CorruptFile, TheSamplesAreValid) {
 
 TEST(CorruptFile, TheTinyFilesLoad) {
   for (const Bytes &b : {tinyNamed(), tinyStripped()}) {
-    ASSERT_EQ(b.size(), 25u);
+    ASSERT_EQ(b.size(), 37u);
     Program p;
     LoadStatus s = Program::load(b, p);
     ASSERT_TRUE(s.ok()) << s.message;
@@ -219,7 +241,32 @@ TEST(CorruptFile, TheTinyFilesLoad) {
   }
 }
 
-TEST(CorruptFile, EveryTruncationIsRefused) {
+TEST(CorruptFile, EveryTruncationIsRefusedByItsSize) {
+  for (bool names : {true, false}) {
+    const Bytes bytes = sampleBytes(names);
+    for (size_t n = 0; n < bytes.size(); ++n) {
+      LoadStatus s = tryLoad(Bytes(bytes.begin(), bytes.begin() + n));
+      EXPECT_EQ(s.error, LoadError::Truncated) << "length " << n << ": " << s.message;
+      if (n >= format::kHeaderSize) {
+        EXPECT_EQ(s.message, "the header declares " + std::to_string(bytes.size()) +
+                                 " bytes but the file has " + std::to_string(n) +
+                                 ": it is cut short");
+      }
+    }
+    // A trailing byte.
+    Bytes longer = bytes;
+    longer.push_back(0);
+    LoadStatus s = tryLoad(longer);
+    EXPECT_EQ(s.error, LoadError::BadHeader);
+    EXPECT_EQ(s.message, "the file has " + std::to_string(longer.size()) +
+                             " bytes, 1 more than the " + std::to_string(bytes.size()) +
+                             " its header declares");
+  }
+}
+
+TEST(CorruptFile, EveryResealedTruncationIsRefused) {
+  // Cut, then given a size and checksum that match: the verifier behind the
+  // checksum still refuses every cut.
   for (bool names : {true, false}) {
     Bytes bytes = sampleBytes(names);
     const Layout l = layoutOf(bytes);
@@ -230,29 +277,103 @@ TEST(CorruptFile, EveryTruncationIsRefused) {
         l.plugTable + l.plugs * (names ? format::kMinNamedPlugSize : format::kMinHashedPlugSize) +
         l.expressions * format::kMinRecordSize;
     const size_t poolFits = l.poolValues + 4 * l.poolSize + l.expressions * format::kMinRecordSize;
-    for (size_t n = 0; n < bytes.size(); ++n) {
-      Bytes cut(bytes.begin(), bytes.begin() + n);
-      LoadStatus s = tryLoad(cut);
+    for (size_t n = format::kHeaderSize; n < bytes.size(); ++n) {
+      LoadStatus s = tryLoad(sealed(Bytes(bytes.begin(), bytes.begin() + n)));
       EXPECT_FALSE(s.ok()) << "length " << n;
       if ((n >= l.plugTable && n < countsFit) || (n >= l.poolValues && n < poolFits))
         EXPECT_EQ(s.error, LoadError::CountTooLarge) << "length " << n << ": " << s.message;
       else
         EXPECT_EQ(s.error, LoadError::Truncated) << "length " << n << ": " << s.message;
     }
-    // A trailing byte is refused too.
+    // A trailing byte, sealed in.
     bytes.push_back(0);
-    LoadStatus s = tryLoad(bytes);
+    LoadStatus s = tryLoad(sealed(bytes));
     EXPECT_EQ(s.error, LoadError::BadHeader);
     EXPECT_NE(s.message.find("1 bytes follow the last expression"), std::string::npos) << s.message;
   }
 }
 
-TEST(CorruptFile, EverySingleByteChangeIsRefusedOrHarmless) {
+namespace {
+/// What refuses a change of byte `at` of a valid file: the fields read
+/// before the checksum are checked first, by what they say.
+LoadError expectedRefusal(size_t at, size_t fileSize, const Bytes &changed) {
+  if (at < 4)
+    return LoadError::BadMagic;
+  if (at < 6)
+    return LoadError::UnsupportedVersion;
+  if (at == 6)
+    return LoadError::BadEndianness;
+  if (at >= format::kFileSizeOffset && at < format::kFileSizeOffset + 4) {
+    uint32_t declared = 0;
+    for (int k = 0; k < 4; ++k)
+      declared |= uint32_t(changed[format::kFileSizeOffset + k]) << (8 * k);
+    return declared > fileSize ? LoadError::Truncated : LoadError::BadHeader;
+  }
+  return LoadError::BadChecksum;
+}
+} // namespace
+
+TEST(CorruptFile, EverySingleByteChangeIsRefused) {
+  for (bool names : {true, false}) {
+    const Bytes bytes = sampleBytes(names);
+    size_t checksumRefusals = 0;
+    for (size_t i = 0; i < bytes.size(); ++i)
+      for (unsigned v = 0; v < 256; ++v) {
+        if (v == bytes[i])
+          continue;
+        Bytes changed = bytes;
+        changed[i] = uint8_t(v);
+        LoadStatus s = tryLoad(changed);
+        const LoadError expected = expectedRefusal(i, bytes.size(), changed);
+        EXPECT_EQ(s.error, expected) << "byte " << i << " = " << v << ": " << s.message;
+        checksumRefusals += s.error == LoadError::BadChecksum;
+      }
+    // Every byte but the 11 of magic, version, endianness and size.
+    EXPECT_EQ(checksumRefusals, (bytes.size() - 11) * 255);
+  }
+}
+
+TEST(CorruptFile, EverySingleBitFlipIsRefused) {
+  for (bool names : {true, false}) {
+    const Bytes bytes = sampleBytes(names);
+    for (size_t i = 0; i < bytes.size(); ++i)
+      for (int bit = 0; bit < 8; ++bit) {
+        Bytes flipped = bytes;
+        flipped[i] ^= uint8_t(1u << bit);
+        LoadStatus s = tryLoad(flipped);
+        EXPECT_EQ(s.error, expectedRefusal(i, bytes.size(), flipped))
+            << "byte " << i << " bit " << bit << ": " << s.message;
+      }
+  }
+}
+
+TEST(CorruptFile, TheChecksumMessage) {
+  Bytes b = sampleBytes(true);
+  const uint32_t stored = rigc::testing::fileCrc32c(b, format::kChecksumOffset);
+  b.back() ^= 1;
+  const uint32_t computed = rigc::testing::fileCrc32c(b, format::kChecksumOffset);
+  char text[128];
+  std::snprintf(text, sizeof text,
+                "the file is damaged: its bytes give the checksum 0x%08x, not the 0x%08x it stores "
+                "(CRC-32C, at byte 12)",
+                computed, stored);
+  LoadStatus s = tryLoad(b);
+  EXPECT_EQ(s.error, LoadError::BadChecksum);
+  EXPECT_EQ(s.message, text);
+  EXPECT_EQ(std::string(loadErrorName(s.error)), "bad-checksum");
+}
+
+TEST(CorruptFile, EverySingleByteChangeIsRefusedOrHarmlessWhenResealed) {
+  // What the verifier alone catches, once the size and checksum are made to
+  // match the changed bytes.
   for (bool names : {true, false}) {
     const Bytes bytes = sampleBytes(names);
     const Layout l = layoutOf(bytes);
     size_t refused = 0, total = 0, refusedInHeaderAndRecordFields = 0, headerAndRecordFields = 0;
     for (size_t i = 0; i < bytes.size(); ++i) {
+      // The size and checksum are set by sealing.
+      if (i >= format::kFileSizeOffset && i < format::kConventionOffset)
+        continue;
       // Record fields before the init/inputs: output plug and the three counts.
       bool field = i < l.plugTable;
       for (const Layout::Record &r : l.record)
@@ -262,7 +383,7 @@ TEST(CorruptFile, EverySingleByteChangeIsRefusedOrHarmless) {
           continue;
         Bytes changed = bytes;
         changed[i] = uint8_t(v);
-        const bool bad = !tryLoad(changed).ok();
+        const bool bad = !tryLoad(sealed(changed)).ok();
         refused += bad;
         ++total;
         if (field) {
@@ -271,16 +392,17 @@ TEST(CorruptFile, EverySingleByteChangeIsRefusedOrHarmless) {
         }
       }
     }
-    std::printf("%s: %zu of %zu single-byte changes refused; %zu of %zu in the counts and "
-                "output plugs\n",
+    std::printf("%s, resealed: %zu of %zu single-byte changes refused; %zu of %zu in the header, "
+                "counts and output plugs\n",
                 names ? "names" : "stripped", refused, total, refusedInHeaderAndRecordFields,
                 headerAndRecordFields);
-    // Constants, the init value, name bytes and hashes may take any bits, so
-    // only a part of all changes is refused ...
+    // Constants, the init value and hashes may take any bits, so only a
+    // part of all changes is refused ...
     EXPECT_GT(refused, total / 4) << (names ? "names" : "stripped");
-    // ... but a change to a count or the output plug almost never is harmless:
-    // every count is pinned by the bytes that follow it (here all one-byte
-    // varints except the first record's), and two outputs are in range.
+    // ... but a change to the header, a count or the output plug almost
+    // never is harmless: every count is pinned by the bytes that follow it
+    // (here all one-byte varints except the first record's), and two outputs
+    // are in range.
     EXPECT_GT(refusedInHeaderAndRecordFields * 100, headerAndRecordFields * 95)
         << refusedInHeaderAndRecordFields << " of " << headerAndRecordFields;
   }
@@ -291,14 +413,14 @@ TEST(CorruptFile, HeaderErrors) {
   auto with = [&](size_t at, uint8_t v) {
     Bytes b = good;
     b[at] = v;
-    return tryLoad(b);
+    return tryLoad(sealed(b));
   };
   EXPECT_EQ(with(0, 'X').error, LoadError::BadMagic);
-  LoadStatus v1 = with(4, 1);
-  EXPECT_EQ(v1.error, LoadError::UnsupportedVersion);
-  EXPECT_EQ(v1.message, "version 1 is not supported (this runtime reads version 2)");
-  EXPECT_EQ(with(4, 3).error, LoadError::UnsupportedVersion);
-  EXPECT_EQ(with(5, 1).error, LoadError::UnsupportedVersion); // version 258
+  LoadStatus v2 = with(4, 2);
+  EXPECT_EQ(v2.error, LoadError::UnsupportedVersion);
+  EXPECT_EQ(v2.message, "version 2 is not supported (this runtime reads version 3)");
+  EXPECT_EQ(with(4, 4).error, LoadError::UnsupportedVersion);
+  EXPECT_EQ(with(5, 1).error, LoadError::UnsupportedVersion); // version 259
   EXPECT_EQ(with(6, 0).error, LoadError::BadEndianness);
   EXPECT_EQ(with(6, 2).error, LoadError::BadEndianness);
   for (uint8_t flags : {uint8_t(2), uint8_t(3), uint8_t(0x80)}) {
@@ -306,70 +428,112 @@ TEST(CorruptFile, HeaderErrors) {
     EXPECT_EQ(s.error, LoadError::BadHeader) << int(flags);
     EXPECT_NE(s.message.find("header flags " + std::to_string(flags)), std::string::npos);
   }
-  // Fewer bytes than the fixed header.
+  // Fewer bytes than the preamble, then than the fixed header.
   LoadStatus s = tryLoad(Bytes(good.begin(), good.begin() + 7));
-  EXPECT_EQ(s.message, "the file has 7 bytes, fewer than the 8-byte header");
-  // A version-1 file (its 32-byte header) is refused by version, not misread.
-  Bytes v1File = cat({header(0, 1), Bytes(24, 0)});
-  EXPECT_EQ(tryLoad(v1File).error, LoadError::UnsupportedVersion);
+  EXPECT_EQ(s.error, LoadError::Truncated);
+  EXPECT_EQ(s.message, "the file has 7 bytes, fewer than the 8 bytes of magic, version, "
+                       "endianness and flags");
+  s = tryLoad(Bytes(good.begin(), good.begin() + 19));
+  EXPECT_EQ(s.error, LoadError::Truncated);
+  EXPECT_EQ(s.message, "the file has 19 bytes, fewer than the 20-byte header");
+  // A version-2 file (an 8-byte header, two counts, an empty pool) is refused
+  // by its version, which every version keeps at byte 4, not misread.
+  const Bytes v2File = {'R', 'I', 'G', 'B', 2, 0, 1, 1, 0, 0, 0};
+  s = tryLoad(v2File);
+  EXPECT_EQ(s.error, LoadError::UnsupportedVersion);
+  EXPECT_EQ(s.message, "version 2 is not supported (this runtime reads version 3)");
+}
+
+TEST(CorruptFile, AnotherConventionIsRefused) {
+  // tinyNamed's bytes with one convention byte changed (and the file sealed
+  // again, as a compiler under another convention would write it).
+  const Bytes tail = cat({{1, 1}, named("a.x"), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}});
+  auto withConvention = [&](Bytes convention) {
+    return tryLoad(file({header(format::kFlagPlugNames, format::kVersion, convention), tail}));
+  };
+  EXPECT_TRUE(withConvention({1, 1, 1, 1}).ok());
+  const std::string rigcs = "(rigc's convention: angles in degrees, distances in centimetres, "
+                            "time in seconds (frame in frames) and plug names in their canonical "
+                            "long spelling) (at byte 16)";
+  LoadStatus s = withConvention({2, 1, 1, 1});
+  EXPECT_EQ(s.error, LoadError::UnsupportedConvention);
+  EXPECT_EQ(s.message, "the file's channels hold angles in radians; this runtime expects angles "
+                       "in degrees " + rigcs);
+  EXPECT_EQ(std::string(loadErrorName(s.error)), "unsupported-convention");
+  s = withConvention({1, 3, 1, 1});
+  EXPECT_EQ(s.message, "the file's channels hold distances in metres; this runtime expects "
+                       "distances in centimetres " + rigcs);
+  s = withConvention({2, 5, 1, 1});
+  EXPECT_EQ(s.message, "the file's channels hold angles in radians and distances in inches; this "
+                       "runtime expects angles in degrees and distances in centimetres " + rigcs);
+  s = withConvention({1, 1, 9, 1});
+  EXPECT_EQ(s.message, "the file's channels hold time in unit 9 (unknown to this runtime); this "
+                       "runtime expects time in seconds (frame in frames) " + rigcs);
+  s = withConvention({1, 1, 1, 0});
+  EXPECT_EQ(s.message, "the file's channels hold plug names in spelling 0 (unknown to this "
+                       "runtime); this runtime expects plug names in their canonical long "
+                       "spelling " + rigcs);
+  s = withConvention({0, 0, 0, 0});
+  EXPECT_EQ(s.error, LoadError::UnsupportedConvention);
 }
 
 TEST(CorruptFile, EmptyRig) {
-  // No plugs, no expressions: the 8-byte header, two zero counts and an
-  // empty constant pool (its size, 0).
-  Bytes empty = cat({header(format::kFlagPlugNames), {0, 0, 0}});
+  // No plugs, no expressions: the 20-byte header, two zero counts and an
+  // empty constant pool (its size, 0): 23 bytes.
+  Bytes empty = file({header(format::kFlagPlugNames), {0, 0, 0}});
+  ASSERT_EQ(empty.size(), 23u);
   Program p;
   EXPECT_TRUE(Program::load(empty, p).ok());
   EXPECT_EQ(p.plugCount(), 0u);
   EXPECT_EQ(p.expressionCount(), 0u);
-  LoadStatus s = tryLoad(cat({header(0), {0, 0}}));
+  LoadStatus s = tryLoad(file({header(0), {0, 0}}));
   EXPECT_EQ(s.error, LoadError::Truncated);
-  EXPECT_EQ(s.message, "the constant pool size runs past the end of the file (at byte 10)");
-  EXPECT_EQ(tryLoad(cat({header(0), {0}})).error, LoadError::Truncated);
+  EXPECT_EQ(s.message, "the constant pool size runs past the end of the file (at byte 22)");
+  EXPECT_EQ(tryLoad(file({header(0), {0}})).error, LoadError::Truncated);
 }
 
 TEST(CorruptFile, BadVarints) {
   const Bytes plugEtc = cat({named("a.x"), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}});
   auto withCounts = [&](Bytes counts) {
-    return tryLoad(cat({header(format::kFlagPlugNames), counts, plugEtc}));
+    return tryLoad(file({header(format::kFlagPlugNames), counts, plugEtc}));
   };
   EXPECT_TRUE(withCounts({1, 1}).ok());
   // Overlong: 1 spelled in two bytes.
   LoadStatus s = withCounts({0x81, 0x00, 1});
   EXPECT_EQ(s.error, LoadError::BadHeader);
-  EXPECT_EQ(s.message, "the plug count is an overlong varint (a final 0x00 byte) (at byte 8)");
+  EXPECT_EQ(s.message, "the plug count is an overlong varint (a final 0x00 byte) (at byte 20)");
   EXPECT_EQ(withCounts({1, 0x81, 0x80, 0x00}).error, LoadError::BadHeader);
   // More than 32 bits: a fifth byte above 0x0F, or a sixth byte.
   s = withCounts({0xFF, 0xFF, 0xFF, 0xFF, 0x1F, 1});
   EXPECT_EQ(s.error, LoadError::BadHeader);
-  EXPECT_EQ(s.message, "the plug count is a varint of more than 32 bits (at byte 8)");
+  EXPECT_EQ(s.message, "the plug count is a varint of more than 32 bits (at byte 20)");
   EXPECT_EQ(withCounts({0x81, 0x80, 0x80, 0x80, 0x80, 0x00, 1}).error, LoadError::BadHeader);
   // 2^32 - 1 is a well-formed varint, and a count too large.
   EXPECT_EQ(withCounts({0xFF, 0xFF, 0xFF, 0xFF, 0x0F, 1}).error, LoadError::CountTooLarge);
   // Truncated inside a varint.
-  s = tryLoad(cat({header(format::kFlagPlugNames), {1, 0x80}}));
+  s = tryLoad(file({header(format::kFlagPlugNames), {1, 0x80}}));
   EXPECT_EQ(s.error, LoadError::Truncated);
-  EXPECT_EQ(s.message, "the expression count runs past the end of the file (at byte 9)");
+  EXPECT_EQ(s.message, "the expression count runs past the end of the file (at byte 21)");
 
   // Inside a record: every varint field, then an input index.
   const Bytes head = cat({header(format::kFlagPlugNames), {1, 1}, named("a.x"), poolOf2()});
-  s = tryLoad(cat({head, {0x80, 0x00, 0, 1, 1}, {0}, {0x10}}));
+  s = tryLoad(file({head, {0x80, 0x00, 0, 1, 1}, {0}, {0x10}}));
   EXPECT_EQ(s.error, LoadError::BadExpression);
-  EXPECT_EQ(s.message, "expression 0: the output plug is an overlong varint (a final 0x00 byte) (at byte 19)");
-  s = tryLoad(cat({head, {0, 0x80, 0x80, 0x80, 0x80, 0x10, 1, 1}, {0}, {0x10}}));
+  EXPECT_EQ(s.message, "expression 0: the output plug is an overlong varint (a final 0x00 byte) (at byte 31)");
+  s = tryLoad(file({head, {0, 0x80, 0x80, 0x80, 0x80, 0x10, 1, 1}, {0}, {0x10}}));
   EXPECT_EQ(s.error, LoadError::BadExpression);
   EXPECT_NE(s.message.find("the input count is a varint of more than 32 bits"), std::string::npos);
-  s = tryLoad(cat({head, {0, 0, 0x81, 0x00, 1}, {0}, {0x10}}));
+  s = tryLoad(file({head, {0, 0, 0x81, 0x00, 1}, {0}, {0x10}}));
   EXPECT_EQ(s.error, LoadError::BadExpression);
   EXPECT_NE(s.message.find("the constant count is an overlong varint"), std::string::npos);
-  s = tryLoad(cat({head, {0, 0, 1, 0x81, 0x00}, {0}, {0x10}}));
+  s = tryLoad(file({head, {0, 0, 1, 0x81, 0x00}, {0}, {0x10}}));
   EXPECT_NE(s.message.find("the code length is an overlong varint"), std::string::npos);
   // One input .i[0] = plug 0 spelled overlong: a.x = .i[0] would read itself,
   // but the varint is refused first.
-  s = tryLoad(cat({head, {0, 2, 0, 1, 0x80, 0x00, 0x20}}));
+  s = tryLoad(file({head, {0, 2, 0, 1, 0x80, 0x00, 0x20}}));
   EXPECT_EQ(s.error, LoadError::BadExpression);
-  EXPECT_EQ(s.message, "expression 0: input .i[0] is an overlong varint (a final 0x00 byte) (at byte 23)");
-  s = tryLoad(cat({head, {0, 2, 0, 1, 0x80}}));
+  EXPECT_EQ(s.message, "expression 0: input .i[0] is an overlong varint (a final 0x00 byte) (at byte 35)");
+  s = tryLoad(file({head, {0, 2, 0, 1, 0x80}}));
   EXPECT_EQ(s.error, LoadError::Truncated);
 }
 
@@ -377,23 +541,23 @@ TEST(CorruptFile, HugeCountsAreRefusedBeforeAllocating) {
   const Bytes rest = cat({named("a.x"), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}});
   for (uint32_t plugs : {0xFFFFFFFFu, (1u << 20) + 1, 100000u, 7u})
     for (uint32_t expressions : {1u, plugs}) {
-      LoadStatus s = tryLoad(cat({header(format::kFlagPlugNames), varint(plugs), varint(expressions), rest}));
+      LoadStatus s = tryLoad(file({header(format::kFlagPlugNames), varint(plugs), varint(expressions), rest}));
       EXPECT_EQ(s.error, LoadError::CountTooLarge) << plugs << " " << expressions << ": " << s.message;
     }
   // 15 bytes follow the counts: not enough for 7 named plugs (2 bytes each
   // at least) and one record (5): 7*2 + 5 = 19 > 15.
-  LoadStatus s = tryLoad(cat({header(format::kFlagPlugNames), {7, 1}, rest}));
+  LoadStatus s = tryLoad(file({header(format::kFlagPlugNames), {7, 1}, rest}));
   EXPECT_EQ(s.message, "7 plugs and 1 expressions need at least 19 bytes, more than the 15 bytes "
                        "after the header");
   // Per record: inputs, constants and code length above their limits.
   const Bytes head = cat({header(format::kFlagPlugNames), {1, 1}, named("a.x"), poolOf2()});
   for (const Bytes &fields : {cat({{0}, varint(257 << 1), {1, 1}}), cat({{0, 0}, varint(257), {1}}),
                               cat({{0, 0, 1}, varint(65536)})}) {
-    s = tryLoad(cat({head, fields, {0}, {0x10}}));
+    s = tryLoad(file({head, fields, {0}, {0x10}}));
     EXPECT_EQ(s.error, LoadError::CountTooLarge) << s.message;
   }
   // Within the limits but longer than the file.
-  s = tryLoad(cat({head, {0, 0, 1}, varint(60000), {0}, {0x10}}));
+  s = tryLoad(file({head, {0, 0, 1}, varint(60000), {0}, {0x10}}));
   EXPECT_EQ(s.error, LoadError::Truncated);
   EXPECT_NE(s.message.find("run past the end of the file"), std::string::npos);
 }
@@ -401,28 +565,28 @@ TEST(CorruptFile, HugeCountsAreRefusedBeforeAllocating) {
 TEST(CorruptFile, ConstantPoolErrors) {
   const Bytes head = cat({header(format::kFlagPlugNames), {1, 1}, named("a.x")}); // 14 bytes
   const Bytes record = cat({{0, 0, 1, 1}, {0}, {0x10}});
-  ASSERT_TRUE(tryLoad(cat({head, {1}, f32(2.0f), record})).ok());
-  LoadStatus s = tryLoad(cat({head, {0x81, 0x00}, f32(2.0f), record}));
+  ASSERT_TRUE(tryLoad(file({head, {1}, f32(2.0f), record})).ok());
+  LoadStatus s = tryLoad(file({head, {0x81, 0x00}, f32(2.0f), record}));
   EXPECT_EQ(s.error, LoadError::BadHeader);
-  EXPECT_EQ(s.message, "the constant pool size is an overlong varint (a final 0x00 byte) (at byte 14)");
+  EXPECT_EQ(s.message, "the constant pool size is an overlong varint (a final 0x00 byte) (at byte 26)");
   // 10 bytes follow the pool size: 3 constants (12) and a record (5) cannot fit.
-  s = tryLoad(cat({head, {3}, f32(2.0f), record}));
+  s = tryLoad(file({head, {3}, f32(2.0f), record}));
   EXPECT_EQ(s.error, LoadError::CountTooLarge);
   EXPECT_EQ(s.message, "3 pool constants and 1 expressions need at least 17 bytes, more than the "
-                       "10 bytes left (at byte 14)");
-  EXPECT_EQ(tryLoad(cat({head, varint(0xFFFFFFFFu), f32(2.0f), record})).error,
+                       "10 bytes left (at byte 26)");
+  EXPECT_EQ(tryLoad(file({head, varint(0xFFFFFFFFu), f32(2.0f), record})).error,
             LoadError::CountTooLarge);
   // A pool index past the pool, and an overlong one.
-  s = tryLoad(cat({head, {1}, f32(2.0f), {0, 0, 1, 1}, {1}, {0x10}}));
+  s = tryLoad(file({head, {1}, f32(2.0f), {0, 0, 1, 1}, {1}, {0x10}}));
   EXPECT_EQ(s.error, LoadError::BadExpression);
-  EXPECT_EQ(s.message, "expression 0: constant .c[0] is pool entry 1, not below the pool size 1 (at byte 23)");
-  s = tryLoad(cat({head, {1}, f32(2.0f), {0, 0, 1, 2}, {0x80, 0x00}, {0x10}}));
+  EXPECT_EQ(s.message, "expression 0: constant .c[0] is pool entry 1, not below the pool size 1 (at byte 35)");
+  s = tryLoad(file({head, {1}, f32(2.0f), {0, 0, 1, 2}, {0x80, 0x00}, {0x10}}));
   EXPECT_EQ(s.error, LoadError::BadExpression);
-  EXPECT_EQ(s.message, "expression 0: constant .c[0] is an overlong varint (a final 0x00 byte) (at byte 23)");
+  EXPECT_EQ(s.message, "expression 0: constant .c[0] is an overlong varint (a final 0x00 byte) (at byte 35)");
   // Two expressions share pool entry 0; one reads the pool's second entry
   // twice; an empty pool with an expression without constants (b.x = a.x).
   Program p;
-  Bytes shared = cat({header(format::kFlagPlugNames), {2, 2}, named("a.x"), named("b.x"), {2},
+  Bytes shared = file({header(format::kFlagPlugNames), {2, 2}, named("a.x"), named("b.x"), {2},
                       f32(2.0f), f32(-3.5f), {0, 0, 1, 1}, {0}, {0x10}, {1, 0, 2, 3}, {1, 1},
                       {0x00, 0x10, 0x11}});
   s = Program::load(shared, p);
@@ -431,7 +595,7 @@ TEST(CorruptFile, ConstantPoolErrors) {
   ASSERT_EQ(p.expression(1).constants.size(), 2u);
   EXPECT_EQ(p.expression(1).constants[0], -3.5f);
   EXPECT_EQ(p.expression(1).constants[1], -3.5f);
-  Bytes empty = cat({header(format::kFlagPlugNames), {2, 1}, named("a.x"), named("b.x"), {0},
+  Bytes empty = file({header(format::kFlagPlugNames), {2, 1}, named("a.x"), named("b.x"), {0},
                      {1, 2, 0, 1}, {0}, {0x20}});
   s = Program::load(empty, p);
   ASSERT_TRUE(s.ok()) << s.message;
@@ -440,28 +604,40 @@ TEST(CorruptFile, ConstantPoolErrors) {
 
 TEST(CorruptFile, PlugErrors) {
   auto withPlug = [](const Bytes &plug) {
-    return tryLoad(cat({header(format::kFlagPlugNames), {1, 1}, plug, poolOf2(), {0, 0, 1, 1}, {0}, {0x10}}));
+    return tryLoad(file({header(format::kFlagPlugNames), {1, 1}, plug, poolOf2(), {0, 0, 1, 1}, {0}, {0x10}}));
   };
   LoadStatus s = withPlug(cat({{0}, Bytes(4, 'a')}));
   EXPECT_EQ(s.error, LoadError::BadPlug);
-  EXPECT_EQ(s.message, "plug 0: name length 0 is not 1..1024 (at byte 10)");
+  EXPECT_EQ(s.message, "plug 0: name length 0 is not 1..1024 (at byte 22)");
   s = withPlug(cat({varint(1025), Bytes(1025, 'a')}));
   EXPECT_EQ(s.error, LoadError::BadPlug);
   EXPECT_TRUE(withPlug(cat({varint(1024), Bytes(1024, 'a')})).ok());
   s = withPlug(cat({{40}, Bytes(3, 'a')})); // the name runs through the record, then off the end
   EXPECT_EQ(s.error, LoadError::Truncated);
+  // A byte no plug name may hold (rigc::checkPlugName), named with its file
+  // offset: the length is at byte 22, the name from 23, so its byte 1 is 24.
+  s = withPlug(named("A\xFF.x"));
+  EXPECT_EQ(s.error, LoadError::BadPlug);
+  EXPECT_EQ(s.message, "plug 0: plug name 'A\\xFF.x' has byte 0xFF at offset 1; plug names are "
+                       "ASCII letters, digits and _ : | . [ ] (at byte 24)");
+  s = withPlug(named("A.t\"x"));
+  EXPECT_EQ(s.message, "plug 0: plug name 'A.t\"x' has byte 0x22 ('\"') at offset 3; plug names "
+                       "are ASCII letters, digits and _ : | . [ ] (at byte 26)");
+  for (const char *bad : {"A .x", "A\n.x", "A-x", "A\xC3\xB6.x"})
+    EXPECT_EQ(withPlug(named(bad)).error, LoadError::BadPlug) << bad;
+  EXPECT_TRUE(withPlug(named("ns:Root|A_1.x[0]")).ok());
 
   // Two plugs of one name, with names; two of one hash, without.
-  s = tryLoad(cat({header(format::kFlagPlugNames), {2, 1}, named("a.x"), named("a.x"), poolOf2(),
+  s = tryLoad(file({header(format::kFlagPlugNames), {2, 1}, named("a.x"), named("a.x"), poolOf2(),
                    {0, 0, 1, 1}, {0}, {0x10}}));
   EXPECT_EQ(s.error, LoadError::BadPlug);
   EXPECT_EQ(s.message, "plug 'a.x' appears twice in the plug table (plugs 0 and 1)");
-  s = tryLoad(cat({header(0), {2, 1}, le32(0x1234), le32(0x1234), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}}));
+  s = tryLoad(file({header(0), {2, 1}, le32(0x1234), le32(0x1234), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}}));
   EXPECT_EQ(s.error, LoadError::BadPlug);
   EXPECT_EQ(s.message, "plugs 0 and 1 have the same hash 0x00001234");
   // Two different names with one FNV-1a hash (0x202e972e), found by search.
   ASSERT_EQ(format::fnv1a32("Joint139184.rotateX"), format::fnv1a32("Joint1088618.rotateX"));
-  s = tryLoad(cat({header(format::kFlagPlugNames), {2, 1}, named("Joint1088618.rotateX"),
+  s = tryLoad(file({header(format::kFlagPlugNames), {2, 1}, named("Joint1088618.rotateX"),
                    named("Joint139184.rotateX"), poolOf2(), {0, 0, 1, 1}, {0}, {0x10}}));
   EXPECT_EQ(s.error, LoadError::BadPlug);
   EXPECT_EQ(s.message, "plugs 0 and 1 ('Joint1088618.rotateX', 'Joint139184.rotateX') have the "
@@ -471,26 +647,26 @@ TEST(CorruptFile, PlugErrors) {
 TEST(CorruptFile, RecordErrors) {
   const Bytes head = cat({header(format::kFlagPlugNames), {1, 1}, named("a.x"), poolOf2()});
   // Output plug out of range.
-  LoadStatus s = tryLoad(cat({head, {1, 0, 1, 1}, {0}, {0x10}}));
+  LoadStatus s = tryLoad(file({head, {1, 0, 1, 1}, {0}, {0x10}}));
   EXPECT_EQ(s.error, LoadError::BadExpression);
-  EXPECT_EQ(s.message, "expression 0: output plug 1 is not below the plug count 1 (at byte 19)");
+  EXPECT_EQ(s.message, "expression 0: output plug 1 is not below the plug count 1 (at byte 31)");
   // Input plug out of range: a.x = .i[0] with .i[0] = plug 300.
-  s = tryLoad(cat({head, {0, 2, 0, 1}, varint(300), {0x20}}));
+  s = tryLoad(file({head, {0, 2, 0, 1}, varint(300), {0x20}}));
   EXPECT_EQ(s.error, LoadError::BadExpression);
-  EXPECT_EQ(s.message, "expression 0: input .i[0] names plug 300, not below the plug count 1 (at byte 23)");
+  EXPECT_EQ(s.message, "expression 0: input .i[0] names plug 300, not below the plug count 1 (at byte 35)");
   // An init value: stored when it is not +0.0, and refused when it is.
   Program p;
-  ASSERT_TRUE(Program::load(cat({head, {0, 1, 1, 1}, f32(-0.0f), {0}, {0x10}}), p).ok());
+  ASSERT_TRUE(Program::load(file({head, {0, 1, 1, 1}, f32(-0.0f), {0}, {0x10}}), p).ok());
   EXPECT_EQ(std::bit_cast<uint32_t>(p.expression(0).init), 0x80000000u);
-  ASSERT_TRUE(Program::load(cat({head, {0, 1, 1, 1}, f32(7.5f), {0}, {0x10}}), p).ok());
+  ASSERT_TRUE(Program::load(file({head, {0, 1, 1, 1}, f32(7.5f), {0}, {0x10}}), p).ok());
   EXPECT_EQ(p.expression(0).init, 7.5f);
-  s = tryLoad(cat({head, {0, 1, 1, 1}, f32(0.0f), {0}, {0x10}}));
+  s = tryLoad(file({head, {0, 1, 1, 1}, f32(0.0f), {0}, {0x10}}));
   EXPECT_EQ(s.error, LoadError::BadExpression);
   EXPECT_NE(s.message.find("stores an init value of +0.0"), std::string::npos) << s.message;
   // Code: empty, an index past the tables, a reserved byte.
-  s = tryLoad(cat({head, {0, 0, 1, 0}, {0}}));
+  s = tryLoad(file({head, {0, 0, 1, 0}, {0}}));
   EXPECT_EQ(s.error, LoadError::BadCode);
-  s = tryLoad(cat({head, {0, 0, 1, 1}, {0}, {0x11}}));
+  s = tryLoad(file({head, {0, 0, 1, 1}, {0}, {0x11}}));
   EXPECT_EQ(s.error, LoadError::BadCode);
   EXPECT_NE(s.message.find("reads .c[1] but the expression has 1 constants"), std::string::npos);
 }
@@ -504,7 +680,7 @@ TEST(CorruptFile, CodeErrors) {
     for (uint8_t bad : {uint8_t(0xB0), uint8_t(0xF3), uint8_t(0xA1), uint8_t(0x0E), uint8_t(0x36)}) {
       Bytes b = good;
       b[code] = bad;
-      LoadStatus s = tryLoad(b);
+      LoadStatus s = tryLoad(sealed(b));
       EXPECT_EQ(s.error, LoadError::BadCode) << int(bad);
       EXPECT_NE(s.message.find("expression 0: code byte 0"), std::string::npos) << s.message;
       EXPECT_NE(s.message.find("(at byte " + std::to_string(code) + ")"), std::string::npos)
@@ -513,7 +689,8 @@ TEST(CorruptFile, CodeErrors) {
     // Output plug out of range: expression 0's first field, a one-byte varint.
     Bytes b = good;
     b[l.record[0].begin] = 100;
-    EXPECT_EQ(tryLoad(b).error, LoadError::BadExpression);
+    EXPECT_EQ(tryLoad(sealed(b)).error, LoadError::BadExpression);
+    EXPECT_EQ(tryLoad(b).error, LoadError::BadChecksum); // unsealed
   }
 }
 
