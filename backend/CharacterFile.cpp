@@ -43,7 +43,8 @@ bool writeCharacterFile(const frontend::RigDescription &rig, const std::vector<u
   out.clear();
   Program program;
   if (LoadStatus s = Program::load(rigb, program); !s.ok()) {
-    diag.error(rig.expressionsLoc, "the compiled rig is refused by the runtime: " + s.message);
+    diag.error(rig.expressionsLoc, std::string("the compiled rig is refused by the runtime (") +
+                                       loadErrorName(s.error) + "): " + s.message);
     return false;
   }
   if (rig.joints.size() > kMaxJoints) {

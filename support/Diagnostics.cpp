@@ -1,7 +1,11 @@
 #include "support/Diagnostics.h"
 
 #include <algorithm>
-#include <fstream>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
 #include <ostream>
 #include <sstream>
 
@@ -31,35 +35,49 @@ uint32_t SourceManager::addBuffer(std::string name, std::string text) {
   return static_cast<uint32_t>(buffers_.size());
 }
 
-namespace {
-/// The largest input file addFile reads (docs/reliability.md "Limits"): the
-/// largest real rig export is a few MiB; a bigger file is refused with an
-/// error rather than read into memory.
-constexpr size_t kMaxSourceFileBytes = size_t(64) << 20;
-} // namespace
-
-uint32_t SourceManager::addFile(const std::string &path, std::string &error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+bool readWholeFile(const std::string &path, size_t maxBytes, std::string &bytes,
+                   std::string &error) {
+  bytes.clear();
+  // A directory opens like a file and fails only when read: say what it is.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    error = "'" + path + "' is a directory, not a file";
+    return false;
+  }
+  // stdio, not iostreams: a read error is a return value here, never an
+  // exception (a std::ifstream read through a streambuf iterator throws).
+  std::unique_ptr<std::FILE, int (*)(std::FILE *)> file(std::fopen(path.c_str(), "rb"),
+                                                        std::fclose);
+  if (!file) {
     error = "cannot open file '" + path + "'";
-    return 0;
+    return false;
   }
   // Read in chunks and stop past the limit, so a huge (or endless, e.g. a
   // pipe) input is refused with a message instead of exhausting memory.
-  std::string text;
   char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxSourceFileBytes) {
-      error = "file '" + path + "' is larger than " + std::to_string(kMaxSourceFileBytes >> 20) +
+  size_t n;
+  while ((n = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) {
+    bytes.append(chunk, n);
+    if (bytes.size() > maxBytes) {
+      bytes.clear();
+      error = "file '" + path + "' is larger than " + std::to_string(maxBytes >> 20) +
               " MiB, the limit for one input";
-      return 0;
+      return false;
     }
   }
-  if (in.bad()) {
-    error = "cannot read file '" + path + "'";
-    return 0;
+  if (std::ferror(file.get())) {
+    const int code = errno;
+    bytes.clear();
+    error = "cannot read file '" + path + "'" + (code ? std::string(": ") + std::strerror(code) : "");
+    return false;
   }
+  return true;
+}
+
+uint32_t SourceManager::addFile(const std::string &path, std::string &error) {
+  std::string text;
+  if (!readWholeFile(path, kMaxSourceFileBytes, text, error))
+    return 0;
   return addBuffer(path, std::move(text));
 }
 

@@ -14,6 +14,7 @@
 //===----------------------------------------------------------------------===//
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
@@ -31,6 +32,19 @@ struct SourceLoc {
 
   bool valid() const { return fileId != 0 && line != 0; }
 };
+
+/// The largest input file rigc reads (docs/reliability.md "Limits"): the
+/// largest real rig export is a few MiB, a compiled rig a few KiB; a bigger
+/// file is refused with an error rather than read into memory.
+inline constexpr size_t kMaxSourceFileBytes = size_t(64) << 20;
+
+/// Reads the whole file at `path` into `bytes` (any kind of file but a
+/// directory: devices and pipes are read to their end). Never throws; on
+/// failure returns false with `bytes` empty and `error` saying why: a
+/// directory, a file that cannot be opened or read, or one larger than
+/// `maxBytes`.
+bool readWholeFile(const std::string &path, size_t maxBytes, std::string &bytes,
+                   std::string &error);
 
 class SourceManager {
 public:

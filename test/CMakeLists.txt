@@ -10,8 +10,8 @@ foreach(area ${RIGC_TEST_AREAS})
     file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/*.cpp)
     if(area_sources)
       add_executable(rigc-${area}-tests ${area_sources})
-      target_link_libraries(rigc-${area}-tests PRIVATE rigc_frontend rigc_passes rigc_backend
-                            rigc_runtime nlohmann_json::nlohmann_json GTest::gtest_main)
+      target_link_libraries(rigc-${area}-tests PRIVATE rigc_tools rigc_frontend rigc_passes
+                            rigc_backend rigc_runtime nlohmann_json::nlohmann_json GTest::gtest_main)
       target_compile_definitions(rigc-${area}-tests PRIVATE
         RIGC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RIGC_BINARY_DIR="${PROJECT_BINARY_DIR}")
       add_test(NAME unit-${area} COMMAND rigc-${area}-tests)

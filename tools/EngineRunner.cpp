@@ -1,11 +1,13 @@
-//===- EngineRunner.cpp - run a .rigb on the VM for `rigc eval` ----------------===//
+//===- EngineRunner.cpp - run a .rigb on a runtime engine for `rigc eval` ------===//
 #include "tools/EngineRunner.h"
 
+#include "rigc/FastProgram.h"
 #include "rigc/Program.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
+#include <filesystem>
 
 namespace rigc::tools {
 
@@ -21,17 +23,58 @@ std::string displayName(const Program &program, uint32_t plug) {
   return text;
 }
 
+/// Runs the loaded program on `engine` over `channels` (inputs set, outputs
+/// at their init values).
+void runEngine(const Program &program, RigbEngine engine, std::vector<float> &channels) {
+  switch (engine) {
+  case RigbEngine::VmRecursive:
+    program.evaluateRecursive(channels);
+    return;
+  case RigbEngine::VmIterative:
+    program.evaluateIterative(channels);
+    return;
+  case RigbEngine::Fast: {
+    const FastProgram fast(program);
+    std::vector<float> frame(fast.frameSize());
+    fast.initializeFrame(frame);
+    std::copy(channels.begin(), channels.end(), frame.begin());
+    fast.evaluate(frame);
+    std::copy(frame.begin(), frame.begin() + channels.size(), channels.begin());
+    return;
+  }
+  case RigbEngine::FastBatch: {
+    const FastProgram fast(program);
+    const unsigned width = FastProgram::batchWidth();
+    if (width == 0) { // no vector extensions: the scalar form is the batch of one
+      runEngine(program, RigbEngine::Fast, channels);
+      return;
+    }
+    std::vector<float> block(channels.size() * width);
+    for (unsigned lane = 0; lane < width; ++lane)
+      fast.packLane(channels, block, width, lane);
+    fast.evaluateBlock(block, width);
+    fast.unpackLane(block, width, 0, channels);
+    return;
+  }
+  }
+}
+
 } // namespace
 
-bool evaluateRigWithVm(const std::vector<uint8_t> &rigb, bool recursive,
-                       const std::map<std::string, float> &inputs,
-                       std::map<std::string, float> &outputs, DiagnosticEngine &diag) {
+bool evaluateRigb(const std::vector<uint8_t> &rigb, RigbEngine engine,
+                  const std::map<std::string, float> &inputs,
+                  std::map<std::string, float> &outputs, DiagnosticEngine &diag,
+                  const std::string &file) {
   outputs.clear();
   Program program;
   const LoadStatus status = Program::load(rigb, program);
   if (!status.ok()) {
-    diag.error(SourceLoc{}, std::string("invalid .rigb (") + loadErrorName(status.error) +
-                                "): " + status.message);
+    const std::string message =
+        std::string("invalid .rigb (") + loadErrorName(status.error) + "): " + status.message;
+    if (file.empty())
+      diag.error(SourceLoc{}, message);
+    else
+      diag.errorInFile(file, message);
     return false;
   }
   std::vector<float> channels(program.plugCount(), 0.0f);
@@ -60,10 +103,7 @@ bool evaluateRigWithVm(const std::vector<uint8_t> &rigb, bool recursive,
   }
   if (!ok)
     return false;
-  if (recursive)
-    program.evaluateRecursive(channels);
-  else
-    program.evaluateIterative(channels);
+  runEngine(program, engine, channels);
   for (uint32_t e = 0; e < program.expressionCount(); ++e) {
     const uint32_t plug = program.expression(e).outputPlug;
     outputs[displayName(program, plug)] = channels[plug];
@@ -71,24 +111,39 @@ bool evaluateRigWithVm(const std::vector<uint8_t> &rigb, bool recursive,
   return true;
 }
 
+bool evaluateRigWithVm(const std::vector<uint8_t> &rigb, bool recursive,
+                       const std::map<std::string, float> &inputs,
+                       std::map<std::string, float> &outputs, DiagnosticEngine &diag,
+                       const std::string &file) {
+  return evaluateRigb(rigb, recursive ? RigbEngine::VmRecursive : RigbEngine::VmIterative, inputs,
+                      outputs, diag, file);
+}
+
 bool readBinaryFile(const std::string &path, std::vector<uint8_t> &bytes, DiagnosticEngine &diag) {
   bytes.clear();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diag.errorInFile(path, "cannot open file");
+  std::string data, error;
+  if (!readWholeFile(path, kMaxSourceFileBytes, data, error)) {
+    diag.errorInFile(path, error);
     return false;
   }
-  bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    diag.errorInFile(path, "cannot read file");
-    return false;
-  }
+  bytes.assign(data.begin(), data.end());
   return true;
 }
 
 bool looksLikeRigFile(const std::vector<uint8_t> &bytes) {
   return bytes.size() >= 4 && bytes[0] == format::kMagic[0] && bytes[1] == format::kMagic[1] &&
          bytes[2] == format::kMagic[2] && bytes[3] == format::kMagic[3];
+}
+
+bool hasExtension(const std::string &path, const char *ext) {
+  std::string actual = std::filesystem::path(path).extension().string();
+  for (char &c : actual)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return actual == ext;
+}
+
+bool isCompiledRig(const std::string &path, const std::vector<uint8_t> &bytes) {
+  return hasExtension(path, ".rigb") || looksLikeRigFile(bytes);
 }
 
 } // namespace rigc::tools

@@ -48,14 +48,14 @@ static int runEval(const EvalOptions &o) {
     std::vector<uint8_t> bytes;
     if (!readBinaryFile(o.inputs[0], bytes, diag))
       return 1;
-    if (looksLikeRigFile(bytes)) {
+    if (isCompiledRig(o.inputs[0], bytes)) {
       std::string engine = o.engine.empty() ? "vm-recursive" : o.engine;
       if (engine != "vm-recursive" && engine != "vm-iterative") {
         diag.errorInFile(o.inputs[0], "a compiled .rigb runs on --engine=vm-recursive or "
                                       "vm-iterative, not '" + engine + "'");
         return 1;
       }
-      if (!evaluateRigWithVm(bytes, engine == "vm-recursive", inputs, outputs, diag))
+      if (!evaluateRigWithVm(bytes, engine == "vm-recursive", inputs, outputs, diag, o.inputs[0]))
         return 1;
       return writeOutput(o.output, formatOutputValues(outputs), diag) ? 0 : 1;
     }

@@ -30,8 +30,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -56,6 +54,22 @@ bool looksLikeCharacterFile(const std::vector<uint8_t> &bytes) {
   return bytes.size() >= 4 && std::memcmp(bytes.data(), character_format::kMagic, 4) == 0;
 }
 
+/// What a file given to `rigc pose` is, when it is neither a character nor a
+/// rig description: "a Maya ASCII scene", ...; empty when it may be a rig
+/// description (JSON under any name).
+std::string notARigDescription(const std::string &path, const std::vector<uint8_t> &bytes) {
+  if (isCompiledRig(path, bytes))
+    return "a compiled rig (.rigb), which has no skeleton";
+  const std::pair<const char *, const char *> kinds[] = {
+      {".ma", "a Maya ASCII scene"},           {".xml", "an expression export"},
+      {".dae", "a COLLADA export"},            {".expr", "Expression Editor text"},
+      {".rir", "textual IR"}};
+  for (const auto &[ext, what] : kinds)
+    if (hasExtension(path, ext))
+      return what;
+  return {};
+}
+
 std::string number(float v) { return std::isfinite(v) ? ir::formatFloat(v) : "null"; }
 
 std::string matrixText(const Mat4 &m) {
@@ -75,8 +89,11 @@ bool compileCharacter(const PoseOptions &o, SourceManager &sm, DiagnosticEngine 
   if (rig.expressionFiles.size() == 1) {
     if (!readBinaryFile(rig.expressionFiles[0], rigb, diag))
       return false;
-    if (!looksLikeRigFile(rigb))
+    // A compiled rig, even a damaged one, goes to the runtime's verifier.
+    if (!isCompiledRig(rig.expressionFiles[0], rigb))
       rigb.clear();
+    else if (rigb.empty())
+      rigb.push_back(0); // an empty .rigb is refused by the verifier, not compiled
   }
   if (rigb.empty()) {
     ir::Module module;
@@ -94,8 +111,18 @@ int runPose(const PoseOptions &o) {
   std::vector<uint8_t> bytes;
   if (!readBinaryFile(o.input, bytes, diag))
     return 1;
-  if (!looksLikeCharacterFile(bytes) && !compileCharacter(o, sm, diag, bytes))
-    return 1;
+  const bool isCharacter = looksLikeCharacterFile(bytes) || hasExtension(o.input, ".rigc");
+  if (!isCharacter) {
+    if (std::string what = notARigDescription(o.input, bytes); !what.empty()) {
+      diag.errorInFile(o.input, "a pose needs a rig description (RIG.json: the skeleton, the "
+                                "animated joints and the rig's expression files) or a compiled "
+                                "character (.rigc), and this is " + what +
+                                "; name it in a rig description's \"expressions\"");
+      return 1;
+    }
+    if (!compileCharacter(o, sm, diag, bytes))
+      return 1;
+  }
   Character character;
   if (CharacterLoadStatus s = Character::load(bytes, character); !s.ok) {
     diag.errorInFile(o.input, "not a valid character: " + s.message);
@@ -153,7 +180,7 @@ int runPose(const PoseOptions &o) {
   auto matrices = [&](const char *key, const std::vector<Mat4> &ms) {
     os << "  \"" << key << "\": {";
     for (uint32_t j = 0; j < character.jointCount(); ++j)
-      os << (j ? ",\n" : "\n") << "    " << nlohmann::json(std::string(character.jointName(j))).dump()
+      os << (j ? ",\n" : "\n") << "    " << jsonQuoted(character.jointName(j))
          << ": " << matrixText(ms[j]);
     os << "\n  }";
   };
@@ -166,7 +193,7 @@ int runPose(const PoseOptions &o) {
       for (uint32_t i = 0; i < p.plugCount(); ++i) {
         if (p.isOutput(i) != outputs)
           continue;
-        os << (first ? "\n" : ",\n") << "      " << nlohmann::json(std::string(p.plugName(i))).dump()
+        os << (first ? "\n" : ",\n") << "      " << jsonQuoted(p.plugName(i))
            << ": " << number(scratch[i]);
         first = false;
       }

@@ -130,12 +130,17 @@ bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngin
   return ok;
 }
 
+std::string jsonQuoted(std::string_view text) {
+  return nlohmann::json(std::string(text)).dump(-1, ' ', false,
+                                                nlohmann::json::error_handler_t::replace);
+}
+
 std::string formatOutputValues(const std::map<std::string, float> &values) {
   std::ostringstream os;
   os << "{";
   bool first = true;
   for (const auto &[plug, value] : values) {
-    os << (first ? "\n" : ",\n") << "  " << nlohmann::json(plug).dump() << ": ";
+    os << (first ? "\n" : ",\n") << "  " << jsonQuoted(plug) << ": ";
     // JSON has no NaN or infinity; null says "no number" without lying.
     if (std::isfinite(value))
       os << ir::formatFloat(value);

@@ -12,6 +12,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rigc::tools {
@@ -31,8 +32,14 @@ bool writeOutput(const std::string &path, const std::string &data, DiagnosticEng
 bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
                      std::map<std::string, float> &values);
 
+/// `text` as a JSON string literal, quotes included. Never throws: a byte
+/// sequence that is not UTF-8 (which the readers and loaders keep out of
+/// plug names, but a writer must not depend on that) becomes U+FFFD.
+std::string jsonQuoted(std::string_view text);
+
 /// Formats plug -> value as a JSON object with sorted keys, one per line; the
 /// numbers are the shortest spellings that read back as the same float32.
+/// Never throws (keys go through jsonQuoted).
 std::string formatOutputValues(const std::map<std::string, float> &values);
 
 } // namespace rigc::tools

@@ -7,44 +7,11 @@
 //   rigc pose RIG.json       pose a character: animation matrices in, render pose out
 //
 // Exit codes: 0 success, 1 input errors (diagnosed on stderr), 2 usage errors.
+// Everything is in tools/Driver.cpp, so tests can run command lines in process.
 //
 //===----------------------------------------------------------------------===//
-#include "tools/Commands.h"
-
-#include "rigc/Format.h"
-
-#include <CLI/CLI.hpp>
-
-#include <iostream>
-
-#ifndef RIGC_VERSION
-#define RIGC_VERSION "0.0.0"
-#endif
+#include "tools/Driver.h"
 
 int main(int argc, char **argv) {
-  CLI::App app{"rigc: compiles Maya rig expressions into compact bytecode or C++ for a game "
-               "engine's runtime"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("rigc ") + RIGC_VERSION +
-                                        "\nwrites .rigb bytecode format version " +
-                                        std::to_string(rigc::format::kVersion));
-  int exitCode = 0;
-  rigc::tools::addCompileCommand(app, exitCode);
-  rigc::tools::addOptCommand(app, exitCode);
-  rigc::tools::addEvalCommand(app, exitCode);
-  rigc::tools::addDisasmCommand(app, exitCode);
-  rigc::tools::addPoseCommand(app, exitCode);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp &e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp &e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion &e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError &e) {
-    app.exit(e);
-    return 2;
-  }
-  return exitCode;
+  return rigc::tools::runCommandLine(std::vector<std::string>(argv, argv + argc));
 }

@@ -1,0 +1,101 @@
+//===- Driver.cpp - build the CLI11 app, run one command, catch the rest ------===//
+#include "tools/Driver.h"
+
+#include "rigc/Format.h"
+#include "tools/Commands.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <new>
+
+#ifndef RIGC_VERSION
+#define RIGC_VERSION "0.0.0"
+#endif
+
+namespace rigc::tools {
+
+namespace {
+
+/// Parses and runs; CLI11's own outcomes (help, version, usage errors) are
+/// handled here, anything else propagates to runCommandLine's handler.
+int parseAndRun(const std::vector<std::string> &args) {
+  CLI::App app{"rigc: compiles Maya rig expressions into compact bytecode or C++ for a game "
+               "engine's runtime"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("rigc ") + RIGC_VERSION +
+                                        "\nwrites .rigb bytecode format version " +
+                                        std::to_string(format::kVersion));
+  int exitCode = 0;
+  addCompileCommand(app, exitCode);
+  addOptCommand(app, exitCode);
+  addEvalCommand(app, exitCode);
+  addDisasmCommand(app, exitCode);
+  addPoseCommand(app, exitCode);
+  std::vector<char *> argv;
+  for (const std::string &arg : args)
+    argv.push_back(const_cast<char *>(arg.c_str())); // CLI11 only reads them
+  argv.push_back(nullptr);
+  try {
+    app.parse(static_cast<int>(args.size()), argv.data());
+  } catch (const CLI::CallForHelp &e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp &e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion &e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError &e) {
+    app.exit(e);
+    return 2;
+  }
+  return exitCode;
+}
+
+/// Points std::cout and std::cerr at other buffers until destroyed.
+class RedirectStandardStreams {
+public:
+  RedirectStandardStreams(std::ostream &out, std::ostream &err)
+      : out_(std::cout.rdbuf(out.rdbuf())), err_(std::cerr.rdbuf(err.rdbuf())) {}
+  ~RedirectStandardStreams() {
+    std::cout.flush();
+    std::cerr.flush();
+    std::cout.rdbuf(out_);
+    std::cerr.rdbuf(err_);
+    std::cout.clear();
+    std::cerr.clear();
+  }
+  RedirectStandardStreams(const RedirectStandardStreams &) = delete;
+  RedirectStandardStreams &operator=(const RedirectStandardStreams &) = delete;
+
+private:
+  std::streambuf *out_, *err_;
+};
+
+} // namespace
+
+int runReportingExceptions(const std::function<int()> &body) {
+  // The last line of defence: every input error is diagnosed where it is
+  // found, so reaching a handler here is a bug; say so and fail cleanly
+  // instead of terminating (exit 134 and a core file in a build farm).
+  try {
+    return body();
+  } catch (const std::bad_alloc &) {
+    std::cerr << "rigc: error: out of memory\n";
+  } catch (const std::exception &e) {
+    std::cerr << "rigc: error: internal error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "rigc: error: internal error: an unknown exception\n";
+  }
+  return 1;
+}
+
+int runCommandLine(const std::vector<std::string> &args) {
+  return runReportingExceptions([&] { return parseAndRun(args); });
+}
+
+int runCommandLine(const std::vector<std::string> &args, std::ostream &out, std::ostream &err) {
+  RedirectStandardStreams redirect(out, err);
+  return runCommandLine(args);
+}
+
+} // namespace rigc::tools
