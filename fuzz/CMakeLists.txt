@@ -1,4 +1,5 @@
-# libFuzzer targets, one executable per input format (see docs/reliability.md).
+# libFuzzer targets, one executable per input format, and one for the whole command path
+# (see docs/reliability.md).
 #
 # Configure a separate build dir with clang:
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ \
@@ -59,3 +60,6 @@ rigc_add_fuzzer(fuzz_differential rigc_frontend rigc_passes rigc_backend rigc_ru
 if(EXISTS ${PROJECT_SOURCE_DIR}/frontend/RigDescription.h AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_rig_json.cpp)
   rigc_add_fuzzer(fuzz_rig_json rigc_frontend)
 endif()
+# The whole command path: reader, compile, .rigb write and load, every engine, JSON, disasm,
+# pose (fuzz/fuzz_commands.cpp), through the commands' own library.
+rigc_add_fuzzer(fuzz_commands rigc_tools)

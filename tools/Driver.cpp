@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <atomic>
 #include <iostream>
 #include <new>
 
@@ -71,7 +72,11 @@ private:
   std::streambuf *out_, *err_;
 };
 
+std::atomic<unsigned long> escapedExceptions{0};
+
 } // namespace
+
+unsigned long escapedExceptionCount() { return escapedExceptions.load(); }
 
 int runReportingExceptions(const std::function<int()> &body) {
   // The last line of defence: every input error is diagnosed where it is
@@ -86,6 +91,7 @@ int runReportingExceptions(const std::function<int()> &body) {
   } catch (...) {
     std::cerr << "rigc: error: internal error: an unknown exception\n";
   }
+  ++escapedExceptions;
   return 1;
 }
 

@@ -26,6 +26,11 @@ namespace rigc::tools {
 /// else: "internal error: an unknown exception"). runCommandLine's handler.
 int runReportingExceptions(const std::function<int()> &body);
 
+/// How many exceptions runReportingExceptions has caught in this process: a
+/// bug each, so the whole-command fuzz target checks that it stays 0 (the
+/// message text alone could be mimicked by an input echoed in a diagnostic).
+unsigned long escapedExceptionCount();
+
 /// Runs `rigc args[1] args[2] ...` (args[0] is the program name) and returns
 /// its exit status. Output goes to std::cout, diagnostics to std::cerr.
 int runCommandLine(const std::vector<std::string> &args);

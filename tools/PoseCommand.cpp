@@ -86,16 +86,14 @@ bool compileCharacter(const PoseOptions &o, SourceManager &sm, DiagnosticEngine 
   if (!frontend::readRigDescription(o.input, sm, diag, rig))
     return false;
   std::vector<uint8_t> rigb;
+  bool compiled = false;
   if (rig.expressionFiles.size() == 1) {
     if (!readBinaryFile(rig.expressionFiles[0], rigb, diag))
       return false;
     // A compiled rig, even a damaged one, goes to the runtime's verifier.
-    if (!isCompiledRig(rig.expressionFiles[0], rigb))
-      rigb.clear();
-    else if (rigb.empty())
-      rigb.push_back(0); // an empty .rigb is refused by the verifier, not compiled
+    compiled = isCompiledRig(rig.expressionFiles[0], rigb);
   }
-  if (rigb.empty()) {
+  if (!compiled) {
     ir::Module module;
     if (!loadExpressionFiles(rig.expressionFiles, sm, diag, module) ||
         !runPasses(module, o.passes, diag, std::cerr) ||

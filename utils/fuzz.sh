@@ -15,7 +15,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${RIGC_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 seconds="${1:-60}"
 shift || true
-all=(fuzz_expr fuzz_xml fuzz_ir fuzz_maya fuzz_rigb fuzz_differential)
+all=(fuzz_expr fuzz_xml fuzz_ir fuzz_maya fuzz_rigb fuzz_differential fuzz_commands)
 [ -f "$root/frontend/RigDescription.h" ] && [ -f "$root/fuzz/fuzz_rig_json.cpp" ] && all+=(fuzz_rig_json)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")

@@ -11,7 +11,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${RIGC_FUZZ_COV_BUILD_DIR:-$root/build-fuzz-cov}"
 work="${RIGC_FUZZ_BUILD_DIR:-$root/build-fuzz}/work"
-all=(fuzz_expr fuzz_xml fuzz_ir fuzz_maya fuzz_rigb fuzz_differential fuzz_rig_json)
+all=(fuzz_expr fuzz_xml fuzz_ir fuzz_maya fuzz_rigb fuzz_differential fuzz_rig_json fuzz_commands)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 profdata=$(command -v llvm-profdata-14 || command -v llvm-profdata) || { echo "fuzz_coverage: llvm-profdata not found (package llvm-14)" >&2; exit 1; }
@@ -31,6 +31,7 @@ sources_of() {
     fuzz_rigb) echo "runtime/src/Program.cpp runtime/src/CheckCode.cpp runtime/src/Evaluate.cpp runtime/src/FastProgram.cpp" ;;
     fuzz_differential) echo "passes backend/Bytecode.cpp backend/RigFile.cpp runtime/src/Program.cpp runtime/src/CheckCode.cpp runtime/src/Evaluate.cpp runtime/src/FastProgram.cpp ir/Interpreter.cpp" ;;
     fuzz_rig_json) echo "frontend/RigDescription.cpp" ;;
+    fuzz_commands) echo "tools backend/RigFile.cpp backend/CharacterFile.cpp backend/Disassembler.cpp runtime/src/Program.cpp runtime/src/Character.cpp" ;;
   esac
 }
 

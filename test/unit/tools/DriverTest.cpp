@@ -55,6 +55,7 @@ void writeText(const std::filesystem::path &path, const std::string &text) {
 
 TEST(Driver, AnEscapedExceptionIsAnErrorAndExitOne) {
   int status = 0;
+  const unsigned long caught = tools::escapedExceptionCount();
   std::string err = stderrOf([&] {
     status = tools::runReportingExceptions([]() -> int { throw std::runtime_error("boom"); });
   });
@@ -68,6 +69,7 @@ TEST(Driver, AnEscapedExceptionIsAnErrorAndExitOne) {
   err = stderrOf([&] { status = tools::runReportingExceptions([]() -> int { throw 42; }); });
   EXPECT_EQ(status, 1);
   EXPECT_EQ(err, "rigc: error: internal error: an unknown exception\n");
+  EXPECT_EQ(tools::escapedExceptionCount(), caught + 3);
   // Without an exception the body's status passes through, usage errors included.
   err = stderrOf([&] { status = tools::runReportingExceptions([] { return 2; }); });
   EXPECT_EQ(status, 2);
