@@ -150,3 +150,15 @@ TEST(JsonEmitter, ErrorsWriteNothing) {
   EXPECT_TRUE(text.empty());
   EXPECT_NE(diagnostics.find("error:"), std::string::npos) << diagnostics;
 }
+
+TEST(JsonEmitter, ANameThatIsNotUtf8CannotMakeItThrow) {
+  // The readers and loaders keep such names out, but the writer must not
+  // depend on it: nlohmann's dump() would throw type_error.316. A byte that is
+  // not UTF-8 is written as U+FFFD.
+  ir::Module m;
+  m.functions.push_back(emittest::seedExampleA());
+  m.functions.back().outputs[0].plug = "Bad\xFF.translateX";
+  std::string text, diagnostics;
+  ASSERT_NO_THROW(ASSERT_TRUE(emit(m, text, diagnostics)) << diagnostics);
+  EXPECT_EQ(json::parse(text)["expressions"][0]["output"], "Bad\xEF\xBF\xBD.translateX");
+}
