@@ -60,10 +60,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The per-process scratch directory: in /dev/shm when there is one, since
+/// every input writes and replaces a few files, and on a disk file system a
+/// file replaced or truncated is flushed when closed (ext4's auto_da_alloc),
+/// which cost more than everything else the target does.
 const fs::path &scratch() {
   static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("rigc-fuzz-commands-" + std::to_string(::getpid()));
+    std::error_code ec;
+    const fs::path base = fs::is_directory("/dev/shm", ec) ? fs::path("/dev/shm")
+                                                           : fs::temp_directory_path();
+    fs::path d = base / ("rigc-fuzz-commands-" + std::to_string(::getpid()));
     fs::create_directories(d);
+    std::atexit([] {
+      std::error_code ignored;
+      fs::remove_all(scratch(), ignored);
+    });
     return d;
   }();
   return dir;
@@ -72,6 +83,8 @@ const fs::path &scratch() {
 std::string path(const std::string &name) { return (scratch() / name).string(); }
 
 void writeFile(const std::string &name, std::span<const uint8_t> bytes) {
+  std::error_code ec;
+  fs::remove(scratch() / name, ec); // a new file, not a truncated one (see scratch())
   std::ofstream(scratch() / name, std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char *>(bytes.data()), std::streamsize(bytes.size()));
 }

@@ -6,7 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
+#include <iterator>
 #include <iostream>
 #include <new>
 
@@ -28,11 +30,23 @@ int parseAndRun(const std::vector<std::string> &args) {
                                         "\nwrites .rigb bytecode format version " +
                                         std::to_string(format::kVersion));
   int exitCode = 0;
-  addCompileCommand(app, exitCode);
-  addOptCommand(app, exitCode);
-  addEvalCommand(app, exitCode);
-  addDisasmCommand(app, exitCode);
-  addPoseCommand(app, exitCode);
+  using AddCommand = void (*)(CLI::App &, int &);
+  const std::pair<const char *, AddCommand> commands[] = {{"compile", addCompileCommand},
+                                                          {"opt", addOptCommand},
+                                                          {"eval", addEvalCommand},
+                                                          {"disasm", addDisasmCommand},
+                                                          {"pose", addPoseCommand}};
+  // When the first argument names a command only that one is built: building
+  // all five takes about 0.3 ms (CLI11 checks each new option's names against
+  // the others), most of an in-process run in the corruption test and the
+  // whole-command fuzz target. Anything else (--help, --version, a typo)
+  // gets the whole app, so its help and errors list every command.
+  const auto named = std::find_if(std::begin(commands), std::end(commands), [&](const auto &c) {
+    return args.size() > 1 && args[1] == c.first;
+  });
+  for (const auto &[name, add] : commands)
+    if (named == std::end(commands) || named->first == name)
+      add(app, exitCode);
   std::vector<char *> argv;
   for (const std::string &arg : args)
     argv.push_back(const_cast<char *>(arg.c_str())); // CLI11 only reads them

@@ -47,6 +47,9 @@ CommandRun runRigc(std::vector<std::string> args) {
 using Bytes = std::vector<uint8_t>;
 
 void writeBytes(const fs::path &path, const Bytes &bytes) {
+  // A new file each time: ext4 flushes a file truncated and written again
+  // when it is closed (auto_da_alloc), which made this test 15x slower.
+  fs::remove(path);
   std::ofstream(path, std::ios::binary)
       .write(reinterpret_cast<const char *>(bytes.data()), std::streamsize(bytes.size()));
 }
