@@ -52,6 +52,16 @@ bool writeCharacterFile(const frontend::RigDescription &rig, const std::vector<u
     return false;
   }
 
+  // The loader refuses any other name; the rig description reader checks
+  // names where they enter, so this is for a description built another way.
+  for (const frontend::RigJoint &joint : rig.joints) {
+    size_t offset = 0;
+    std::string why;
+    if (!checkJointName(joint.name, offset, why)) {
+      diag.error(joint.loc, why);
+      return false;
+    }
+  }
   // Which plug is which joint channel.
   std::map<std::string, uint32_t> jointIndex;
   for (uint32_t j = 0; j < rig.joints.size(); ++j)

@@ -162,12 +162,18 @@ CharacterLoadStatus checkHeader(std::span<const uint8_t> bytes) {
   return CharacterLoadStatus{true, {}};
 }
 
-/// A joint name is a Maya node name: the bytes of a plug name (checkPlugName)
-/// without the attribute separator and the multi index brackets.
+} // namespace
+
 bool checkJointName(std::string_view name, size_t &offset, std::string &message) {
   if (!checkPlugName(name, offset, message)) {
-    if (message.rfind("plug name", 0) == 0)
-      message.replace(0, 4, "joint");
+    // Its message, about the joint's name rather than a plug's, and naming
+    // the bytes a joint name may hold (a plug name's, less . [ ]).
+    if (const size_t at = message.find("plug name"); at <= 6)
+      message.replace(at, 4, "joint");
+    const std::string_view plugBytes = "; plug names are ASCII letters, digits and _ : | . [ ]";
+    if (message.ends_with(plugBytes))
+      message.replace(message.size() - plugBytes.size(), plugBytes.size(),
+                      "; joint names are ASCII letters, digits and _ : |");
     return false;
   }
   offset = name.find_first_of(".[]");
@@ -177,8 +183,6 @@ bool checkJointName(std::string_view name, size_t &offset, std::string &message)
             std::to_string(offset) + "; a joint name is a node name, without . [ ]";
   return false;
 }
-
-} // namespace
 
 CharacterLoadStatus Character::load(std::span<const uint8_t> bytes, Character &out) {
   using namespace character_format;

@@ -89,6 +89,12 @@ struct CharacterJoint {
   uint32_t channelPlug[9] = {~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u};
 };
 
+/// Checks one joint name: a Maya node name, so the bytes rigc::checkPlugName
+/// allows without the attribute separator and the multi-index brackets
+/// (`. [ ]`). On failure returns false, the offending byte's `offset` and a
+/// `message` naming it. The writer and the loader both call it.
+bool checkJointName(std::string_view name, size_t &offset, std::string &message);
+
 struct CharacterLoadStatus {
   bool ok = false;
   std::string message; ///< what is wrong and where (byte offset, joint)

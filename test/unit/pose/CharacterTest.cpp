@@ -298,6 +298,27 @@ TEST(Character, EveryDamageIsRefusedByItsSizeOrChecksum) {
   }
 }
 
+TEST(Character, TheWriterChecksJointNames) {
+  // A description built in code may hold any name: the writer refuses what
+  // the loader would (rigc::checkJointName), at the joint, instead of an
+  // "internal error" when the written file is loaded back.
+  for (const auto &[name, message] :
+       {std::pair<std::string, std::string>{"B\xC3\xB6n", "joint name 'B\\xC3\\xB6n' has byte 0xC3 at offset 1; joint names are ASCII letters, digits and _ : |"},
+        std::pair<std::string, std::string>{"Arm[1]", "joint name 'Arm[1]' has '[' at offset 3; a joint name is a node name, without . [ ]"}}) {
+    frontend::RigDescription rig = chainRig();
+    rig.joints[3].name = name;
+    std::string errors;
+    EXPECT_TRUE(buildCharacter(rig, kChainExpressions, &errors).empty());
+    EXPECT_NE(errors.find("error: " + message), std::string::npos) << errors;
+    EXPECT_EQ(errors.find("internal error"), std::string::npos) << errors;
+  }
+  size_t offset = 0;
+  std::string message;
+  EXPECT_TRUE(checkJointName("ns:Root|Arm_1", offset, message));
+  EXPECT_FALSE(checkJointName("", offset, message));
+  EXPECT_EQ(message, "empty joint name");
+}
+
 TEST(Character, AnotherConventionIsRefused) {
   std::vector<uint8_t> b = buildCharacter(chainRig(), kChainExpressions);
   b[character_format::kConventionOffset] = 2; // angles in radians
@@ -381,7 +402,7 @@ TEST(Character, CorruptFilesAreRefused) {
   CharacterLoadStatus s = Character::load(b, c);
   EXPECT_FALSE(s.ok);
   EXPECT_EQ(s.message, "joint 1 (record at byte 152): joint name 'A\\xFFm' has byte 0xFF at "
-                       "offset 1; plug names are ASCII letters, digits and _ : | . [ ] (at byte " +
+                       "offset 1; joint names are ASCII letters, digits and _ : | (at byte " +
                            std::to_string(names + 5) + ")");
   b = good;
   b[names + 5] = '[';
