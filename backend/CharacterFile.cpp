@@ -8,6 +8,7 @@
 #include "backend/CharacterFile.h"
 
 #include "rigc/Character.h"
+#include "rigc/PlugName.h"
 
 #include <bit>
 #include <cstring>
@@ -16,8 +17,6 @@
 namespace rigc::backend {
 
 namespace {
-
-constexpr const char *kShortChannelNames[9] = {"tx", "ty", "tz", "rx", "ry", "rz", "sx", "sy", "sz"};
 
 void putU32(std::vector<uint8_t> &out, uint32_t v) {
   for (int i = 0; i < 4; ++i)
@@ -64,10 +63,13 @@ bool writeCharacterFile(const frontend::RigDescription &rig, const std::vector<u
     std::string name(program.plugName(p));
     size_t dot = name.find('.');
     auto joint = dot == std::string::npos ? jointIndex.end() : jointIndex.find(name.substr(0, dot));
+    // The compiler writes canonical names; a .rigb from elsewhere may spell a
+    // channel short, which is the same channel (rigc/PlugName.h).
+    const std::string attribute = dot == std::string::npos ? "" : canonicalPlugName(name).substr(dot + 1);
     int channel = -1;
     if (joint != jointIndex.end())
       for (int ch = 0; ch < 9; ++ch)
-        if (name.substr(dot + 1) == kChannelNames[ch] || name.substr(dot + 1) == kShortChannelNames[ch])
+        if (attribute == kChannelNames[ch])
           channel = ch;
     if (channel >= 0) {
       uint32_t &slot = channelPlug[joint->second][channel];

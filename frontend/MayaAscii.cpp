@@ -2,6 +2,7 @@
 
 #include "frontend/Lexer.h"
 #include "frontend/Parser.h"
+#include "rigc/PlugName.h"
 
 #include <algorithm>
 #include <cctype>
@@ -237,41 +238,6 @@ struct SceneNode {
 
 } // namespace
 
-std::string normalizePlugName(std::string_view plug) {
-  // Only the transform and joint channels rigs drive: short names of other
-  // node types can mean different things (`.o` is `output` on one node type
-  // and `outTime` on another), so they are kept as written.
-  static const std::unordered_map<std::string_view, std::string_view> longNames = {
-      {"tx", "translateX"}, {"ty", "translateY"}, {"tz", "translateZ"}, {"t", "translate"},
-      {"rx", "rotateX"},    {"ry", "rotateY"},    {"rz", "rotateZ"},    {"r", "rotate"},
-      {"sx", "scaleX"},     {"sy", "scaleY"},     {"sz", "scaleZ"},     {"s", "scale"},
-      {"v", "visibility"},  {"ro", "rotateOrder"}, {"jo", "jointOrient"},
-      {"jox", "jointOrientX"}, {"joy", "jointOrientY"}, {"joz", "jointOrientZ"},
-      {"shx", "shearX"}, {"shy", "shearY"}, {"shz", "shearZ"}, {"sh", "shear"},
-      {"rp", "rotatePivot"}, {"sp", "scalePivot"}, {"ra", "rotateAxis"},
-      {"rax", "rotateAxisX"}, {"ray", "rotateAxisY"}, {"raz", "rotateAxisZ"},
-  };
-
-  std::string_view node, attr;
-  if (!splitPlug(plug, node, attr))
-    return std::string(plug);
-  // Only the last attribute of a compound path (`a.b`) is looked up, and a
-  // multi index (`[3]`) is kept as written.
-  size_t lastDot = attr.rfind('.');
-  std::string_view head = lastDot == std::string_view::npos ? "" : attr.substr(0, lastDot + 1);
-  std::string_view leaf = lastDot == std::string_view::npos ? attr : attr.substr(lastDot + 1);
-  size_t br = leaf.find('[');
-  std::string_view base = leaf.substr(0, br);
-  std::string_view index = br == std::string_view::npos ? "" : leaf.substr(br);
-  auto it = longNames.find(base);
-  std::string out(node);
-  out += '.';
-  out += head;
-  out += it == longNames.end() ? base : it->second;
-  out += index;
-  return out;
-}
-
 bool scanMayaAscii(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &diag,
                    std::vector<MayaExpressionNode> &out) {
   const std::string &text = sm.text(fileId);
@@ -456,7 +422,7 @@ bool scanMayaAscii(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &d
           }
           plug = up->second;
         }
-        e.inputs[index].plug = plug.empty() ? "" : normalizePlugName(plug);
+        e.inputs[index].plug = plug.empty() ? "" : canonicalPlugName(plug);
         e.inputs[index].factor = factor;
       }
     }
@@ -487,10 +453,10 @@ bool scanMayaAscii(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &d
         continue;
       MayaExpressionNode::Output &o = e.outputs[index];
       if (o.plug.empty()) {
-        o.plug = normalizePlugName(plug);
+        o.plug = canonicalPlugName(plug);
         o.factor = factor;
       } else {
-        o.extraPlugs.push_back(normalizePlugName(plug));
+        o.extraPlugs.push_back(canonicalPlugName(plug));
       }
     }
   }

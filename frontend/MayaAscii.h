@@ -22,8 +22,9 @@
 // stored value reads 0, as in Maya. An unconnected output is named after the
 // expression node's own plug (`node.output[3]`).
 //
-// Plug names are normalized (normalizePlugName): short attribute names become
-// long ones (`rx` -> `rotateX`), so one channel has one name.
+// Plug names are canonical (rigc/PlugName.h, canonicalPlugName): short
+// attribute names become long ones (`rx` -> `rotateX`), so one channel has
+// one name.
 //
 //===----------------------------------------------------------------------===//
 #pragma once
@@ -74,9 +75,5 @@ bool expressionFromNode(MayaExpressionNode node, uint32_t fileId, SourceManager 
 /// not parse are diagnosed and left out; the result is then false).
 bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
                          std::vector<ast::Expression> &out);
-
-/// `node.rx` -> `node.rotateX`, `|grp|n.tx` -> `|grp|n.translateX`; names
-/// already long, unknown attributes and multi indices (`attr[3]`) are kept.
-std::string normalizePlugName(std::string_view plug);
 
 } // namespace rigc::frontend

@@ -22,6 +22,7 @@
 #include "frontend/Frontend.h"
 #include "frontend/MayaAscii.h"
 #include "frontend/Parser.h"
+#include "rigc/PlugName.h"
 
 #include <tinyxml2.h>
 
@@ -396,7 +397,7 @@ bool readXmlExpression(const tinyxml2::XMLElement *el, SourceLoc elLoc,
     std::vector<std::string> &table = kind == 'i' ? e.inputs : e.outputs;
     if (table.size() <= index)
       table.resize(index + 1);
-    table[index] = a->Value();
+    table[index] = canonicalPlugName(a->Value());
     std::vector<char> &flags = kind == 'i' ? namedInputs : namedOutputs;
     if (flags.size() <= index)
       flags.resize(index + 1, 0);
@@ -543,9 +544,11 @@ bool readExprBuffer(uint32_t fileId, const std::string &name, SourceManager &sm,
       }
       if (st.target != Stmt::Target::Plug)
         return;
-      auto [it, inserted] = outputIndex.emplace(st.targetName, e.outputs.size());
+      // One attribute, one plug: `A.tx` and `A.translateX` are both `A.translateX`.
+      std::string plug = canonicalPlugName(st.targetName);
+      auto [it, inserted] = outputIndex.emplace(plug, e.outputs.size());
       if (inserted)
-        e.outputs.push_back(st.targetName);
+        e.outputs.push_back(plug);
       st.target = Stmt::Target::Output;
       st.outputIndex = it->second;
     });
@@ -564,14 +567,17 @@ bool readExprBuffer(uint32_t fileId, const std::string &name, SourceManager &sm,
       }
       if (ex.kind != Expr::Kind::Plug)
         return;
-      if (auto out = outputIndex.find(ex.name); out != outputIndex.end()) {
-        ex.kind = Expr::Kind::Output;
+      // `time` and `frame` are plugs of those names; every other plug is canonical,
+      // so reading `A.translateX` where the text assigns `A.tx` is a self-read.
+      std::string plug = ex.isTimeKeyword ? ex.name : canonicalPlugName(ex.name);
+      if (auto out = outputIndex.find(plug); out != outputIndex.end()) {
+        ex.kind = Expr::Kind::Output; // lowering reports it, by the name as written here
         ex.index = out->second;
         return;
       }
-      auto [it, inserted] = inputIndex.emplace(ex.name, e.inputs.size());
+      auto [it, inserted] = inputIndex.emplace(plug, e.inputs.size());
       if (inserted)
-        e.inputs.push_back(ex.name);
+        e.inputs.push_back(plug);
       ex.kind = Expr::Kind::Input;
       ex.index = it->second;
     });

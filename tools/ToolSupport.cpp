@@ -3,6 +3,7 @@
 #include "frontend/Frontend.h"
 #include "ir/Printer.h"
 #include "ir/Verifier.h"
+#include "rigc/PlugName.h"
 
 #include <nlohmann/json.hpp>
 
@@ -125,7 +126,7 @@ bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngin
       ok = false;
       continue;
     }
-    values[it.key()] = it.value().get<float>();
+    values[canonicalPlugName(it.key())] = it.value().get<float>();
   }
   return ok;
 }

@@ -4,9 +4,9 @@
 // checks before every read, sizes nothing from a count before checking the
 // count fits in the bytes left, hands the embedded .rigb to Program::load,
 // and then checks the skeleton against the program: each channel's plug must
-// be the plug named "<joint>.<channel>" (long or short Maya name), and every
-// plug the rig reads without writing it must be some joint's channel, so no
-// channel is ever left undefined. Everything the job needs per frame that
+// be the plug named "<joint>.<channel>" (in either spelling:
+// canonicalPlugName), and every plug the rig reads without writing it must be
+// some joint's channel, so no channel is ever left undefined. Everything the job needs per frame that
 // does not depend on the pose (bind locals, bind models and their inverses,
 // which animated joints need channels) is computed here, once.
 //
@@ -33,6 +33,7 @@
 //===----------------------------------------------------------------------===//
 #include "rigc/Character.h"
 
+#include "rigc/PlugName.h"
 #include "rigc/ThreadPool.h"
 
 #include <bit>
@@ -43,8 +44,6 @@
 namespace rigc {
 
 namespace {
-
-constexpr const char *kShortChannelNames[9] = {"tx", "ty", "tz", "rx", "ry", "rz", "sx", "sy", "sz"};
 
 uint32_t readU32(std::span<const uint8_t> b, size_t at) {
   return uint32_t(b[at]) | uint32_t(b[at + 1]) << 8 | uint32_t(b[at + 2]) << 16 |
@@ -224,7 +223,7 @@ CharacterLoadStatus Character::load(std::span<const uint8_t> bytes, Character &o
                     ", not below the program's " + std::to_string(plugCount) + " plugs");
       std::string_view plugName = c.program_.plugName(plug);
       const std::string prefix = std::string(name) + ".";
-      if (plugName != prefix + kChannelNames[ch] && plugName != prefix + kShortChannelNames[ch])
+      if (canonicalPlugName(plugName) != prefix + kChannelNames[ch])
         return fail(where + ": the plug of " + kChannelNames[ch] + " is '" +
                     std::string(plugName) + "', not '" + prefix + kChannelNames[ch] + "'");
       if (plugMapped[plug])

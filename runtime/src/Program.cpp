@@ -12,6 +12,8 @@
 //===----------------------------------------------------------------------===//
 #include "rigc/Program.h"
 
+#include "rigc/PlugName.h"
+
 #include <algorithm>
 #include <bit>
 #include <utility>
@@ -393,10 +395,16 @@ uint32_t Program::findPlugByHash(uint32_t hash) const {
 uint32_t Program::findPlug(std::string_view name) const {
   // Hashes are unique within a file, so the hash finds the only candidate;
   // with names stored, the name must match too (another name may share it).
-  const uint32_t plug = findPlugByHash(format::fnv1a32(name));
-  if (plug == kNoPlug || (hasPlugNames_ && plugName(plug) != name))
-    return kNoPlug;
-  return plug;
+  auto exactly = [&](std::string_view spelling) {
+    const uint32_t plug = findPlugByHash(format::fnv1a32(spelling));
+    return plug == kNoPlug || (hasPlugNames_ && plugName(plug) != spelling) ? kNoPlug : plug;
+  };
+  // The compiler writes every plug under its canonical name (rigc/PlugName.h),
+  // so `A.tx` is found as `A.translateX`; a file written by other means may
+  // hold a name as spelled, which is then found as spelled.
+  const std::string canonical = canonicalPlugName(name);
+  const uint32_t plug = exactly(canonical);
+  return plug == kNoPlug && canonical != name ? exactly(name) : plug;
 }
 
 ExpressionView Program::expression(uint32_t index) const {

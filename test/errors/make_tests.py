@@ -168,12 +168,15 @@ Diagnostics of ir/Parser.cpp (rigc opt on textual IR) not already tested in test
 TWO = '<rig>\n  <expression id="a" ixp=".O[0] = .I[0] * 2;" o0="A.tx" i0="B.ty"/>\n  <expression id="b" ixp=".O[0] = .I[0] + 1;" o0="A.tx" i0="B.tz"/>\n</rig>\n'
 CYC = '<rig>\n  <expression id="a" ixp=".O[0] = .I[0] * 2;" o0="A.tx" i0="B.ty"/>\n  <expression id="b" ixp=".O[0] = .I[0] + 1;" o0="B.ty" i0="A.tx"/>\n</rig>\n'
 TWICE = '<rig>\n  <expression id="a" ixp=".O[0] = 1; .O[1] = 2;" o0="A.tx" o1="A.tx"/>\n</rig>\n'
+# A.tx and A.translateX are one plug (rigc/PlugName.h): written under both spellings is written twice.
+TWO_SPELLINGS = '<rig>\n  <expression id="a" ixp=".O[0] = 1; .O[1] = 2;" o0="A.tx" o1="A.translateX"/>\n</rig>\n'
 MANY = '<rig>\n  <expression id="wide" ixp=".O[0] = ' + ' + '.join('.I[%d]' % i for i in range(300)) + ';" o0="A.tx" ' + ' '.join('i%d="B%d.ty"' % (i, i) for i in range(300)) + '/>\n</rig>\n'
 # Rig errors are located at the expression's text (the function's location).
 rig = [
-    Case('duplicate-output', 'xml', TWO, 3, '.O[0]', "plug 'A.tx' is written by both '@a' and '@b'", length=1),
-    Case('written-twice', 'xml', TWICE, 2, '.O[0]', "plug 'A.tx' is written twice by '@a'", length=1),
-    Case('missing-input', 'xml', '<rig>\n  <expression id="a" ixp=".O[0] = .I[0] * 2;" o0="A.tx" i0="Nobody.ty"/>\n</rig>\n', 2, '.O[0]', "missing input 'Nobody.ty' (read by '@a')", length=1, cmd='eval', extra=' --inputs %t/empty.json'),
+    Case('duplicate-output', 'xml', TWO, 3, '.O[0]', "plug 'A.translateX' is written by both '@a' and '@b'", length=1),
+    Case('written-twice', 'xml', TWICE, 2, '.O[0]', "plug 'A.translateX' is written twice by '@a'", length=1),
+    Case('written-twice-two-spellings', 'xml', TWO_SPELLINGS, 2, '.O[0]', "plug 'A.translateX' is written twice by '@a'", length=1),
+    Case('missing-input', 'xml', '<rig>\n  <expression id="a" ixp=".O[0] = .I[0] * 2;" o0="A.tx" i0="Nobody.ty"/>\n</rig>\n', 2, '.O[0]', "missing input 'Nobody.translateY' (read by '@a')", length=1, cmd='eval', extra=' --inputs %t/empty.json'),
     Case('too-many-inputs', 'xml', MANY, 2, '.O[0]', "expression '@wide' has 300 inputs; at most 256 fit in one expression", length=1),
 ]
 write('rig.test', '''

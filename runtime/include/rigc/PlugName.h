@@ -12,6 +12,14 @@
 // character or a quote never reaches a plug table, a JSON writer or a
 // terminal. Standard library only (the runtime includes it).
 //
+// One attribute has one name: Maya accepts a transform's or joint's
+// attributes by their short names too (`A.tx` is `A.translateX`), so every
+// reader, the plug table, `rigc eval`, the pose job and Program::findPlug
+// spell a plug by canonicalPlugName, the long name, from the one table below.
+// The table also says which of those attributes are angles and distances,
+// for the readers that convert units (rigc's plugs hold degrees and
+// centimetres).
+//
 //===----------------------------------------------------------------------===//
 #pragma once
 
@@ -86,6 +94,124 @@ inline bool checkPlugName(std::string_view name, size_t &offset, std::string &me
     return false;
   }
   return true;
+}
+
+/// What a transform or joint attribute holds, for unit conversion.
+enum class PlugUnit : uint8_t {
+  Unknown,  ///< not an attribute of the table (a custom or another node type's attribute)
+  Unitless, ///< scale, shear, visibility, matrices ...
+  Angle,    ///< rotate, rotateAxis, jointOrient, preferredAngle: degrees in rigc
+  Distance, ///< translate and the pivots: centimetres in rigc
+};
+
+struct TransformAttribute {
+  std::string_view shortName, longName;
+  PlugUnit unit;
+};
+
+/// The attributes of Maya's transform and joint nodes that rigs read or
+/// drive, by short and long name (Autodesk's node reference, transform and
+/// joint). Names of other node types are kept as written: their short names
+/// can mean something else (`.o` is `output` on one node type and `outTime`
+/// on another).
+inline constexpr TransformAttribute kTransformAttributes[] = {
+    {"t", "translate", PlugUnit::Distance},       {"tx", "translateX", PlugUnit::Distance},
+    {"ty", "translateY", PlugUnit::Distance},     {"tz", "translateZ", PlugUnit::Distance},
+    {"r", "rotate", PlugUnit::Angle},             {"rx", "rotateX", PlugUnit::Angle},
+    {"ry", "rotateY", PlugUnit::Angle},           {"rz", "rotateZ", PlugUnit::Angle},
+    {"s", "scale", PlugUnit::Unitless},           {"sx", "scaleX", PlugUnit::Unitless},
+    {"sy", "scaleY", PlugUnit::Unitless},         {"sz", "scaleZ", PlugUnit::Unitless},
+    {"sh", "shear", PlugUnit::Unitless},          {"shxy", "shearXY", PlugUnit::Unitless},
+    {"shxz", "shearXZ", PlugUnit::Unitless},      {"shyz", "shearYZ", PlugUnit::Unitless},
+    {"ro", "rotateOrder", PlugUnit::Unitless},    {"ra", "rotateAxis", PlugUnit::Angle},
+    {"rax", "rotateAxisX", PlugUnit::Angle},      {"ray", "rotateAxisY", PlugUnit::Angle},
+    {"raz", "rotateAxisZ", PlugUnit::Angle},      {"rp", "rotatePivot", PlugUnit::Distance},
+    {"rpx", "rotatePivotX", PlugUnit::Distance},  {"rpy", "rotatePivotY", PlugUnit::Distance},
+    {"rpz", "rotatePivotZ", PlugUnit::Distance},  {"sp", "scalePivot", PlugUnit::Distance},
+    {"spx", "scalePivotX", PlugUnit::Distance},   {"spy", "scalePivotY", PlugUnit::Distance},
+    {"spz", "scalePivotZ", PlugUnit::Distance},
+    {"rpt", "rotatePivotTranslate", PlugUnit::Distance},
+    {"rptx", "rotatePivotTranslateX", PlugUnit::Distance},
+    {"rpty", "rotatePivotTranslateY", PlugUnit::Distance},
+    {"rptz", "rotatePivotTranslateZ", PlugUnit::Distance},
+    {"spt", "scalePivotTranslate", PlugUnit::Distance},
+    {"sptx", "scalePivotTranslateX", PlugUnit::Distance},
+    {"spty", "scalePivotTranslateY", PlugUnit::Distance},
+    {"sptz", "scalePivotTranslateZ", PlugUnit::Distance},
+    {"v", "visibility", PlugUnit::Unitless},      {"lodv", "lodVisibility", PlugUnit::Unitless},
+    {"io", "intermediateObject", PlugUnit::Unitless},
+    {"it", "inheritsTransform", PlugUnit::Unitless},
+    {"dla", "displayLocalAxis", PlugUnit::Unitless},
+    {"m", "matrix", PlugUnit::Unitless},          {"im", "inverseMatrix", PlugUnit::Unitless},
+    {"wm", "worldMatrix", PlugUnit::Unitless},    {"wim", "worldInverseMatrix", PlugUnit::Unitless},
+    {"pm", "parentMatrix", PlugUnit::Unitless},   {"pim", "parentInverseMatrix", PlugUnit::Unitless},
+    {"xm", "xformMatrix", PlugUnit::Unitless},
+    // joint
+    {"jo", "jointOrient", PlugUnit::Angle},       {"jox", "jointOrientX", PlugUnit::Angle},
+    {"joy", "jointOrientY", PlugUnit::Angle},     {"joz", "jointOrientZ", PlugUnit::Angle},
+    {"pa", "preferredAngle", PlugUnit::Angle},    {"pax", "preferredAngleX", PlugUnit::Angle},
+    {"pay", "preferredAngleY", PlugUnit::Angle},  {"paz", "preferredAngleZ", PlugUnit::Angle},
+    {"ssc", "segmentScaleCompensate", PlugUnit::Unitless},
+    {"is", "inverseScale", PlugUnit::Unitless},   {"isx", "inverseScaleX", PlugUnit::Unitless},
+    {"isy", "inverseScaleY", PlugUnit::Unitless}, {"isz", "inverseScaleZ", PlugUnit::Unitless},
+    {"radi", "radius", PlugUnit::Unitless},
+};
+
+/// The table's row for `attribute` (a short or a long name), or nullptr.
+inline const TransformAttribute *findTransformAttribute(std::string_view attribute) {
+  for (const TransformAttribute &a : kTransformAttributes)
+    if (a.shortName == attribute || a.longName == attribute)
+      return &a;
+  return nullptr;
+}
+
+namespace plug_name_detail {
+/// Splits `plug` into the node (before the first '.') and the attribute path,
+/// and the path's last component into its name and a multi index (`[3]`).
+struct PlugParts {
+  std::string_view node, head, leaf, index; ///< plug == node + "." + head + leaf + index
+};
+inline bool splitPlug(std::string_view plug, PlugParts &parts) {
+  const size_t dot = plug.find('.');
+  if (dot == std::string_view::npos)
+    return false;
+  parts.node = plug.substr(0, dot);
+  std::string_view attr = plug.substr(dot + 1);
+  const size_t lastDot = attr.rfind('.');
+  parts.head = lastDot == std::string_view::npos ? std::string_view() : attr.substr(0, lastDot + 1);
+  std::string_view leaf = lastDot == std::string_view::npos ? attr : attr.substr(lastDot + 1);
+  const size_t bracket = leaf.find('[');
+  parts.leaf = leaf.substr(0, bracket);
+  parts.index = bracket == std::string_view::npos ? std::string_view() : leaf.substr(bracket);
+  return true;
+}
+} // namespace plug_name_detail
+
+/// The one spelling of a plug: a short attribute name of the table becomes
+/// its long name (`A.tx` -> `A.translateX`, `|grp|ns:c.rz` ->
+/// `|grp|ns:c.rotateZ`). Only the last component of a compound path
+/// (`a.b`) is looked up; a multi index (`[3]`), long names, attributes the
+/// table does not list and names without a '.' are kept as written.
+inline std::string canonicalPlugName(std::string_view plug) {
+  plug_name_detail::PlugParts parts;
+  if (!plug_name_detail::splitPlug(plug, parts))
+    return std::string(plug);
+  const TransformAttribute *a = findTransformAttribute(parts.leaf);
+  if (!a || a->longName == parts.leaf)
+    return std::string(plug);
+  std::string out;
+  out.reserve(plug.size() + a->longName.size());
+  out.append(parts.node).append(".").append(parts.head).append(a->longName).append(parts.index);
+  return out;
+}
+
+/// What the plug's attribute holds, when it is an attribute of the table.
+inline PlugUnit plugUnit(std::string_view plug) {
+  plug_name_detail::PlugParts parts;
+  if (!plug_name_detail::splitPlug(plug, parts))
+    return PlugUnit::Unknown;
+  const TransformAttribute *a = findTransformAttribute(parts.leaf);
+  return a ? a->unit : PlugUnit::Unknown;
 }
 
 } // namespace rigc

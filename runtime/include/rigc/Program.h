@@ -90,8 +90,12 @@ public:
   uint32_t plugHash(uint32_t plug) const { return plugHashes_[plug]; }
   /// True when the file stores plug names (the header's kFlagPlugNames).
   bool hasPlugNames() const { return hasPlugNames_; }
-  /// The index of the plug called `name`, or kNoPlug. Without stored names
-  /// it matches the name's hash (unique within a file).
+  /// The index of the plug called `name` in either spelling (`A.tx` or
+  /// `A.translateX`: the compiler stores rigc/PlugName.h's canonicalPlugName),
+  /// or kNoPlug; a name the file holds in another spelling is found as
+  /// written. Without stored names it matches the name's hash (unique within a
+  /// file). It builds the canonical name, so it may allocate: call it when
+  /// setting up, not per frame.
   uint32_t findPlug(std::string_view name) const;
   /// The index of the plug whose FNV-1a 32 hash is `hash`, or kNoPlug.
   uint32_t findPlugByHash(uint32_t hash) const;

@@ -80,9 +80,9 @@ TEST(Lower, IfConversionShapeAndInitOnUnassignedPath) {
   // Every instruction carries a location in a.xml.
   for (const ir::Instr &in : f.body)
     EXPECT_TRUE(in.loc.valid());
-  EXPECT_EQ(f.name, "A_tx");
+  EXPECT_EQ(f.name, "A_translateX"); // its output plug o0="A.tx", canonical
   EXPECT_EQ(f.source, text);
-  EXPECT_EQ(f.inputs[0].plug, "B.rx");
+  EXPECT_EQ(f.inputs[0].plug, "B.rotateX");
 }
 
 TEST(Lower, UnchangedVariablesAreNotSelected) {

@@ -93,9 +93,11 @@ TEST(XmlReader, InitValuesDefaultToZeroAndNamesAreUnique) {
                       "</x>", out, "dir/my rig.xml")) << h.text();
   ASSERT_EQ(out.size(), 4u);
   EXPECT_EQ(out[0].init, (std::vector<double>{1.5, -2, 0}));
-  EXPECT_EQ(out[0].name, "A_tx");
-  EXPECT_EQ(out[1].name, "A_tx_2");
-  EXPECT_EQ(out[2].name, "A_tx_3");
+  // Named after the output plug by its canonical name (A.tx is A.translateX).
+  EXPECT_EQ(out[0].outputs[0], "A.translateX");
+  EXPECT_EQ(out[0].name, "A_translateX");
+  EXPECT_EQ(out[1].name, "A_translateX_2");
+  EXPECT_EQ(out[2].name, "A_tx"); // an id is kept as written
   EXPECT_EQ(out[3].name, "my_rig"); // no id, no output: the file stem
   EXPECT_EQ(out[1].init, std::vector<double>{0});
 }
@@ -142,7 +144,7 @@ TEST(ExprReader, PlugTablesByFirstAssignmentAndFirstRead) {
                       "shoulder.expr");
   ASSERT_TRUE(readExprBuffer(id, "shoulder", h.sm, h.diag, out)) << h.text();
   const ast::Expression &e = out.at(0);
-  EXPECT_EQ(e.outputs, (std::vector<std::string>{"RightShoulderTop_AUTO.translateZ", "|rig|ns:Other.tx"}));
+  EXPECT_EQ(e.outputs, (std::vector<std::string>{"RightShoulderTop_AUTO.translateZ", "|rig|ns:Other.translateX"}));
   EXPECT_EQ(e.inputs, (std::vector<std::string>{"RightShoulder.rotateY", "RightArm.rotateZ"}));
   EXPECT_EQ(e.init, (std::vector<double>{0, 0}));
   EXPECT_EQ(e.name, "RightShoulderTop_AUTO_translateZ");
@@ -164,6 +166,20 @@ TEST(ExprReader, ReadingAnAssignedPlugIsAnError) {
   EXPECT_FALSE(lowerToIR(out[0], h.diag, f));
   EXPECT_NE(h.text().find("a.expr:2:8: error: 'A.tx' is assigned by this expression and cannot "
                           "also be read"), std::string::npos) << h.text();
+}
+
+TEST(ExprReader, ReadingAnAssignedPlugUnderItsOtherSpellingIsAnError) {
+  // A.tx and A.translateX are one attribute: the read is a self-read, named as written.
+  Harness h;
+  std::vector<ast::Expression> out;
+  uint32_t id = h.add("A.tx = B.rz * 2;\nC.ty = A.translateX + 1;\n", "a.expr");
+  ASSERT_TRUE(readExprBuffer(id, "a", h.sm, h.diag, out));
+  EXPECT_EQ(out[0].outputs, (std::vector<std::string>{"A.translateX", "C.translateY"}));
+  EXPECT_EQ(out[0].inputs, (std::vector<std::string>{"B.rotateZ"}));
+  ir::Function f;
+  EXPECT_FALSE(lowerToIR(out[0], h.diag, f));
+  EXPECT_NE(h.text().find("a.expr:2:8: error: 'A.translateX' is assigned by this expression and "
+                          "cannot also be read"), std::string::npos) << h.text();
 }
 
 TEST(ExprReader, InternalReferencesAndEmptyTextAreRejected) {

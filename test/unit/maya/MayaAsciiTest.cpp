@@ -15,16 +15,6 @@ namespace {
 
 std::string smallRigPath() { return std::string(RIGC_SOURCE_DIR) + "/test/maya/Inputs/small-rig.ma"; }
 
-TEST(MayaAscii, NormalizesShortAttributeNames) {
-  EXPECT_EQ(normalizePlugName("Tongue_M.rx"), "Tongue_M.rotateX");
-  EXPECT_EQ(normalizePlugName("|grp|ctrl.tx"), "|grp|ctrl.translateX");
-  EXPECT_EQ(normalizePlugName("ns:node.sz"), "ns:node.scaleZ");
-  EXPECT_EQ(normalizePlugName("node.v"), "node.visibility");
-  EXPECT_EQ(normalizePlugName("node.rotateY"), "node.rotateY");
-  EXPECT_EQ(normalizePlugName("node.weight[3]"), "node.weight[3]");
-  EXPECT_EQ(normalizePlugName("node.custom_attr"), "node.custom_attr");
-}
-
 TEST(MayaAscii, ScansExpressionNodesAndWiring) {
   SourceManager sm;
   std::ostringstream err;
