@@ -16,14 +16,33 @@
 
 namespace rigc::frontend {
 
-/// Reads one file, choosing the reader by extension (.xml, .expr). Appends
-/// its expressions to `out`. Returns false after diagnosing any error.
-bool readFile(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
-              std::vector<ast::Expression> &out);
+/// The kinds of expression file rigc reads.
+enum class InputKind {
+  FromName,  ///< by extension: .xml and .dae (COLLADA) XML, .expr, .ma
+  Xml,       ///< `<expression>` elements anywhere in an XML document
+  Expr,      ///< Expression Editor text with named plugs
+  MayaAscii, ///< a Maya ASCII scene
+};
 
-/// XML export: <expression ixp=".." o0=".." i0=".." init=".." id=".."/> anywhere.
+/// `xml`, `expr`, `ma` (the argument of `-x`) -> the kind; false for others.
+bool parseInputKind(std::string_view name, InputKind &kind);
+
+struct ReadOptions {
+  InputKind kind = InputKind::FromName; ///< `-x` forces one for every file
+  bool allowEmpty = false;              ///< `--allow-empty`: no expression is no error
+};
+
+/// Reads one file ("-" is standard input, which needs a kind), choosing the
+/// reader by `options.kind` or the extension. Appends its expressions to
+/// `out`. A file with no expression is an error unless options.allowEmpty.
+/// Returns false after diagnosing any error.
+bool readFile(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
+              std::vector<ast::Expression> &out, const ReadOptions &options = {});
+
+/// XML export: <expression ixp=".." o0=".." i0=".." init=".." id=".."/> anywhere
+/// (a COLLADA .dae file holds them so). No element is an error unless `allowEmpty`.
 bool readXmlBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
-                   std::vector<ast::Expression> &out);
+                   std::vector<ast::Expression> &out, bool allowEmpty = false);
 
 /// Expression Editor text with named plugs (`Node.attr`): every assigned plug
 /// becomes an output, every other plug an input, numbered by first appearance.

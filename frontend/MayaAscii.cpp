@@ -1,3 +1,11 @@
+//===- MayaAscii.cpp - expression nodes of a Maya ASCII scene ---------------===//
+//
+// The statement scanner, the scene reader (which statements it keeps and how
+// it resolves wires through unitConversion nodes into plugs and factors) and
+// the rewrite of each node's internal text into an expression. The rules are
+// in MayaAscii.h.
+//
+//===----------------------------------------------------------------------===//
 #include "frontend/MayaAscii.h"
 
 #include "frontend/Lexer.h"
@@ -7,8 +15,10 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
-#include <functional>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -230,237 +240,549 @@ bool flagTakesValue(std::string_view f) {
   return withValue.count(f) != 0;
 }
 
+/// A node of the scene rigc keeps: expressions and unitConversions.
 struct SceneNode {
   std::string type;
   size_t expressionIndex = 0; // for expression nodes
   double conversionFactor = 1.0;
 };
 
-} // namespace
+/// One connectAttr: its two plugs as written (a leading ':' of a node rigc
+/// keeps removed) and where each string starts, for located errors.
+struct Connection {
+  std::string source, destination;
+  size_t sourceAt = 0, destinationAt = 0; ///< offsets of the opening quotes
+};
 
-bool scanMayaAscii(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &diag,
-                   std::vector<MayaExpressionNode> &out) {
-  const std::string &text = sm.text(fileId);
-  Scanner scan(fileId, sm, diag);
-  std::unordered_map<std::string, SceneNode> nodes; // expression and unitConversion nodes
-  std::vector<std::pair<std::string, std::string>> connections;
-  std::string current;     // the node setAttr applies to
-  bool currentKept = false;
-  unsigned errorsBefore = diag.errorCount();
+constexpr double kRadiansToDegrees = 57.295779513082320876798154814105; // 180 / pi
+/// Maya's own unitConversion into an expression (180/pi) is told from a
+/// user's scaler by this relative tolerance; a compiled factor within
+/// kFactorIsOne of 1 is no multiply at all.
+constexpr double kMayaConversionTolerance = 1e-6;
+constexpr double kFactorIsOne = 1e-9;
 
-  while (!scan.atEnd()) {
+bool near(double a, double b, double relative) { return std::fabs(a - b) <= relative * std::fabs(b); }
+
+/// The file offset of byte `k` of the decoded MEL string whose opening quote
+/// is at `quote` (escapes take two bytes of the file).
+size_t stringByteOffset(const std::string &text, size_t quote, size_t k) {
+  size_t pos = quote + 1;
+  for (size_t decoded = 0; decoded < k && pos < text.size() && text[pos] != '"'; ++decoded)
+    pos += text[pos] == '\\' && pos + 1 < text.size() ? 2 : 1;
+  return pos;
+}
+
+/// The last component of a DAG path (`|grp|ctrl` -> `ctrl`), without a root ':'.
+std::string_view shortNodeName(std::string_view node) {
+  if (size_t bar = node.rfind('|'); bar != std::string_view::npos)
+    node.remove_prefix(bar + 1);
+  if (!node.empty() && node[0] == ':')
+    node.remove_prefix(1);
+  return node;
+}
+
+/// Reads the scene's statements, then resolves the expressions' wiring.
+class SceneReader {
+public:
+  SceneReader(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &diag,
+              std::vector<MayaExpressionNode> &out)
+      : fileId_(fileId), sm_(sm), text_(sm.text(fileId)), diag_(diag), scan_(fileId, sm, diag),
+        out_(out) {}
+
+  bool read(MayaSceneUnits &units) {
+    const unsigned errorsBefore = diag_.errorCount();
+    if (!isScene())
+      return false;
+    while (!scan_.atEnd() && statement()) {
+    }
+    if (diag_.errorCount() != errorsBefore)
+      return false;
+    units = units_;
+    resolveWiring();
+    return diag_.errorCount() == errorsBefore;
+  }
+
+private:
+  /// The header Maya writes on the first line of every ASCII scene, and no
+  /// NUL byte: anything else named .ma is refused, not read as an empty rig.
+  bool isScene() {
+    static const std::string_view kHeader = "//Maya ASCII";
+    if (text_.compare(0, kHeader.size(), kHeader) != 0) {
+      const bool binary = text_.compare(0, 4, "FOR4") == 0 || text_.compare(0, 4, "FOR8") == 0;
+      const size_t first = text_.find_first_not_of(" \t\r\n");
+      std::string hint = binary ? ": it is a Maya binary scene; save it as Maya ASCII"
+                         : first != std::string::npos && text_[first] == '<'
+                             ? ": it looks like XML; name it .xml or give -x xml"
+                             : "";
+      diag_.errorInFile(sm_.name(fileId_), "not a Maya ASCII scene: the file does not start with "
+                                           "'//Maya ASCII', the first line of every scene Maya "
+                                           "saves" + hint);
+      return false;
+    }
+    if (size_t nul = text_.find('\0'); nul != std::string::npos) {
+      diag_.error(scan_.locationOf(nul), "NUL byte in a Maya ASCII scene (a scene is text)");
+      return false;
+    }
+    return true;
+  }
+
+  /// One statement; false after an error that ends the scan.
+  bool statement() {
     size_t at;
-    std::string_view cmd = scan.command(at);
-    if (cmd == "createNode") {
-      std::vector<Word> w;
-      if (!scan.words(w))
-        break;
-      std::string type, name;
-      for (size_t i = 0; i < w.size(); ++i) {
-        if (w[i].kind == Word::Bare && w[i].text == "-n" && i + 1 < w.size()) {
-          name = w[++i].text;
-        } else if (w[i].kind == Word::Bare && (w[i].text == "-p" || w[i].text == "-parent") &&
-                   i + 1 < w.size()) {
-          ++i;
-        } else if (w[i].kind == Word::Bare && !w[i].text.empty() && w[i].text[0] != '-' &&
-                   type.empty()) {
-          type = w[i].text;
-        }
+    std::string_view cmd = scan_.command(at);
+    if (cmd.empty() && at < text_.size() && text_[at] == ';') {
+      scan_.skipStatement(); // an empty statement
+      return true;
+    }
+    if (!isCommandName(cmd)) {
+      std::string shown = escapePlugNameForMessage(cmd.empty() ? text_.substr(at, 1) : cmd);
+      diag_.error(scan_.locationOf(at), "expected a MEL command at the start of a statement, "
+                                        "found '" + shown + "': this is not a Maya ASCII scene");
+      return false;
+    }
+    if (cmd == "createNode")
+      return createNode(at);
+    if (cmd == "select")
+      return select();
+    if (cmd == "setAttr" && currentKept_)
+      return setAttr();
+    if (cmd == "addAttr" && !current_.empty())
+      return addAttr();
+    if (cmd == "connectAttr")
+      return connectAttr();
+    if (cmd == "currentUnit")
+      return currentUnit();
+    scan_.skipStatement();
+    return true;
+  }
+
+  static bool isCommandName(std::string_view word) {
+    if (word.empty() || !(std::isalpha(static_cast<unsigned char>(word[0])) || word[0] == '_'))
+      return false;
+    return std::all_of(word.begin(), word.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+    });
+  }
+
+  /// createNode TYPE -n NAME [-p PARENT] [-s] ...;
+  bool createNode(size_t at) {
+    std::vector<Word> w;
+    if (!scan_.words(w))
+      return false;
+    std::string type, name, parent;
+    size_t nameAt = at;
+    bool shared = false;
+    for (size_t i = 0; i < w.size(); ++i) {
+      const bool bare = w[i].kind == Word::Bare;
+      if (bare && w[i].text == "-n" && i + 1 < w.size()) {
+        nameAt = w[i + 1].offset;
+        name = w[++i].text;
+      } else if (bare && (w[i].text == "-p" || w[i].text == "-parent") && i + 1 < w.size()) {
+        parent = w[++i].text;
+      } else if (bare && (w[i].text == "-s" || w[i].text == "-shared")) {
+        shared = true;
+      } else if (bare && !w[i].text.empty() && w[i].text[0] != '-' && type.empty()) {
+        type = w[i].text;
       }
-      current = name;
-      currentKept = (type == "expression" || type == "unitConversion") && !name.empty();
-      if (currentKept) {
-        SceneNode n;
-        n.type = type;
-        if (type == "expression") {
-          n.expressionIndex = out.size();
-          MayaExpressionNode e;
-          e.name = name;
-          e.loc = scan.locationOf(at);
-          out.push_back(std::move(e));
-        }
-        nodes[name] = n;
+    }
+    const uint32_t line = scan_.locationOf(at).line;
+    if (!name.empty() && !shared) {
+      auto [first, fresh] = createdAt_.emplace(parent + "|" + name, line);
+      if (!fresh) {
+        diag_.error(scan_.locationOf(at), "a node named '" + escapePlugNameForMessage(name) +
+                                              "' is created twice, at line " +
+                                              std::to_string(first->second) + " and line " +
+                                              std::to_string(line) +
+                                              " (Maya renames or refuses the second)");
+        return true; // keep scanning: report every duplicate
       }
-    } else if (cmd == "select") {
-      // `select -ne NAME;` makes NAME the target of the setAttr lines after it.
-      std::vector<Word> w;
-      if (!scan.words(w))
-        break;
-      current.clear();
-      for (const Word &x : w)
-        if (x.kind != Word::Bare || (!x.text.empty() && x.text[0] != '-'))
-          current = x.text;
-      currentKept = nodes.count(current) != 0;
-    } else if (cmd == "setAttr" && currentKept) {
-      std::vector<Word> w;
-      if (!scan.words(w))
-        break;
-      size_t i = 0;
-      std::string type;
-      Word attr;
-      bool haveAttr = false;
-      while (i < w.size()) {
-        if (w[i].kind == Word::Bare && !w[i].text.empty() && w[i].text[0] == '-' &&
-            !(w[i].text.size() > 1 && (std::isdigit(static_cast<unsigned char>(w[i].text[1])) ||
-                                       w[i].text[1] == '.'))) {
-          if (w[i].text == "-type" && i + 1 < w.size())
-            type = w[i + 1].text;
-          i += flagTakesValue(w[i].text) ? 2 : 1;
-          continue;
-        }
-        if (!haveAttr && w[i].kind == Word::String) {
-          attr = w[i];
-          haveAttr = true;
-          ++i;
-          continue;
-        }
-        break;
+    }
+    current_ = name;
+    currentKept_ = (type == "expression" || type == "unitConversion") && !name.empty();
+    if (currentKept_) {
+      SceneNode n;
+      n.type = type;
+      if (type == "expression") {
+        n.expressionIndex = out_.size();
+        MayaExpressionNode e;
+        e.name = name;
+        e.loc = scan_.locationOf(at);
+        e.nameAt = nameAt;
+        out_.push_back(std::move(e));
       }
-      if (!haveAttr)
+      nodes_[name] = n;
+    }
+    return true;
+  }
+
+  /// `select -ne NAME;` makes NAME the target of the setAttr lines after it.
+  bool select() {
+    std::vector<Word> w;
+    if (!scan_.words(w))
+      return false;
+    current_.clear();
+    for (const Word &x : w)
+      if (x.kind != Word::Bare || (!x.text.empty() && x.text[0] != '-'))
+        current_ = x.text;
+    currentKept_ = nodes_.count(current_) != 0;
+    return true;
+  }
+
+  /// setAttr on an expression (.ixp, .in[...]) or a unitConversion (.cf).
+  bool setAttr() {
+    std::vector<Word> w;
+    if (!scan_.words(w))
+      return false;
+    size_t i = 0;
+    Word attr;
+    bool haveAttr = false;
+    while (i < w.size()) {
+      if (w[i].kind == Word::Bare && !w[i].text.empty() && w[i].text[0] == '-' &&
+          !(w[i].text.size() > 1 && (std::isdigit(static_cast<unsigned char>(w[i].text[1])) ||
+                                     w[i].text[1] == '.'))) {
+        i += flagTakesValue(w[i].text) ? 2 : 1;
         continue;
-      SceneNode &node = nodes[current];
-      std::string_view a = attr.text;
-      if (node.type == "unitConversion") {
-        if ((a == ".cf" || a == ".conversionFactor") && i < w.size())
-          node.conversionFactor = std::strtod(w[i].text.c_str(), nullptr);
-      } else if (node.type == "expression") {
-        MayaExpressionNode &e = out[node.expressionIndex];
-        if (a == ".ixp" || a == ".internalExpression") {
-          Word value;
-          if (!readStringValue(w, i, value)) {
-            diag.error(scan.locationOf(attr.offset),
-                       "expression '" + e.name + "': .ixp is not a string value");
-            continue;
-          }
-          e.ixp = std::move(value.text);
-          e.ixpOffsets = std::move(value.offsets);
-          e.hasIxp = true;
-        } else {
-          unsigned first, last;
-          if (indexRange(a, first, last)) {
-            for (unsigned k = first; k <= last && i < w.size(); ++k, ++i) {
-              if (e.inputs.size() <= k)
-                e.inputs.resize(k + 1);
-              e.inputs[k].constant = std::strtod(w[i].text.c_str(), nullptr);
-            }
-          }
-        }
       }
-    } else if (cmd == "connectAttr") {
-      std::vector<Word> w;
-      if (!scan.words(w))
-        break;
-      std::vector<std::string> plugs;
-      for (const Word &x : w)
-        if (x.kind == Word::String)
-          plugs.push_back(x.text);
-      if (plugs.size() >= 2)
-        connections.emplace_back(plugs[0], plugs[1]);
-    } else {
-      scan.skipStatement();
+      if (!haveAttr && w[i].kind == Word::String) {
+        attr = w[i];
+        haveAttr = true;
+        ++i;
+        continue;
+      }
+      break;
+    }
+    if (!haveAttr)
+      return true;
+    SceneNode &node = nodes_[current_];
+    std::string_view a = attr.text;
+    if (node.type == "unitConversion") {
+      if ((a == ".cf" || a == ".conversionFactor") && i < w.size())
+        node.conversionFactor = std::strtod(w[i].text.c_str(), nullptr);
+    } else if (node.type == "expression") {
+      expressionAttr(out_[node.expressionIndex], attr, w, i);
+    }
+    return true;
+  }
+
+  void expressionAttr(MayaExpressionNode &e, const Word &attr, const std::vector<Word> &w,
+                      size_t i) {
+    std::string_view a = attr.text;
+    if (a == ".ixp" || a == ".internalExpression") {
+      Word value;
+      if (!readStringValue(w, i, value)) {
+        diag_.error(scan_.locationOf(attr.offset),
+                    "expression '" + e.name + "': .ixp is not a string value");
+        return;
+      }
+      e.ixp = std::move(value.text);
+      e.ixpOffsets = std::move(value.offsets);
+      e.hasIxp = true;
+      return;
+    }
+    unsigned first, last;
+    if (indexRange(a, first, last)) {
+      for (unsigned k = first; k <= last && i < w.size(); ++k, ++i) {
+        if (e.inputs.size() <= k)
+          e.inputs.resize(k + 1);
+        e.inputs[k].constant = std::strtod(w[i].text.c_str(), nullptr);
+      }
     }
   }
-  if (diag.errorCount() != errorsBefore)
-    return false;
 
-  // Wiring. Node names in connectAttr may carry a leading ':' (root namespace).
-  auto nodeOf = [&](const std::string &plug, std::string_view &attr) -> SceneNode * {
-    std::string_view node;
-    if (!splitPlug(plug, node, attr))
+  /// addAttr ... -ln NAME [-sn SHORT] -at doubleAngle|doubleLinear: the unit
+  /// of a custom attribute of the current node.
+  bool addAttr() {
+    std::vector<Word> w;
+    if (!scan_.words(w))
+      return false;
+    std::string longName, shortName, type;
+    for (size_t i = 0; i + 1 < w.size(); ++i) {
+      if (w[i].kind != Word::Bare)
+        continue;
+      if (w[i].text == "-ln" || w[i].text == "-longName")
+        longName = w[i + 1].text;
+      else if (w[i].text == "-sn" || w[i].text == "-shortName")
+        shortName = w[i + 1].text;
+      else if (w[i].text == "-at" || w[i].text == "-attributeType")
+        type = w[i + 1].text;
+    }
+    PlugUnit unit = type == "doubleAngle"    ? PlugUnit::Angle
+                    : type == "doubleLinear" ? PlugUnit::Distance
+                                             : PlugUnit::Unitless;
+    const std::string node(shortNodeName(current_));
+    for (const std::string &n : {longName, shortName})
+      if (!n.empty())
+        customUnits_[node + "." + n] = unit;
+    return true;
+  }
+
+  bool connectAttr() {
+    std::vector<Word> w;
+    if (!scan_.words(w))
+      return false;
+    const Word *plugs[2] = {nullptr, nullptr};
+    unsigned n = 0;
+    for (const Word &x : w)
+      if (x.kind == Word::String && n < 2)
+        plugs[n++] = &x;
+    if (n == 2)
+      connections_.push_back({plugs[0]->text, plugs[1]->text, plugs[0]->offset, plugs[1]->offset});
+    return true;
+  }
+
+  /// currentUnit -l LINEAR -a ANGLE -t TIME;
+  bool currentUnit() {
+    std::vector<Word> w;
+    if (!scan_.words(w))
+      return false;
+    for (size_t i = 0; i + 1 < w.size(); ++i) {
+      const std::string &flag = w[i].text;
+      if (flag == "-l" || flag == "-linear")
+        units_.linear = w[i + 1].text;
+      else if (flag == "-a" || flag == "-angle")
+        units_.angle = w[i + 1].text;
+      else if (flag == "-t" || flag == "-time")
+        units_.time = w[i + 1].text;
+    }
+    units_.declared = true;
+    return true;
+  }
+
+  //===--------------------------------------------------------------------===//
+  // Wiring
+  //===--------------------------------------------------------------------===//
+
+  /// The kept node a plug belongs to (a leading ':' is the root namespace).
+  SceneNode *nodeOf(std::string_view plug, std::string_view &attr) {
+    const size_t dot = plug.find('.');
+    if (dot == std::string_view::npos)
       return nullptr;
+    std::string_view node = plug.substr(0, dot);
+    attr = plug.substr(dot + 1);
     if (!node.empty() && node[0] == ':')
       node.remove_prefix(1);
-    auto it = nodes.find(std::string(node));
-    return it == nodes.end() ? nullptr : &it->second;
-  };
-  std::multimap<std::string, std::string> bySource, byDest;
-  for (const auto &[src, dst] : connections) {
-    std::string_view a;
-    std::string s = src, d = dst;
-    if (!s.empty() && s[0] == ':' && nodeOf(s, a)) s.erase(0, 1);
-    if (!d.empty() && d[0] == ':' && nodeOf(d, a)) d.erase(0, 1);
-    bySource.emplace(s, d);
-    byDest.emplace(d, s);
+    auto it = nodes_.find(std::string(node));
+    return it == nodes_.end() ? nullptr : &it->second;
   }
-  auto isConversion = [&](const std::string &plug, std::string_view want1,
-                          std::string_view want2, std::string &nodeName) {
+
+  /// `plug` without the root ':' when it names a kept node.
+  std::string keyOf(const std::string &plug) {
+    std::string_view attr;
+    return !plug.empty() && plug[0] == ':' && nodeOf(plug, attr) ? plug.substr(1) : plug;
+  }
+
+  /// The unitConversion node whose `want1`/`want2` attribute `plug` is, or "".
+  std::string conversionNode(const std::string &plug, std::string_view want1,
+                             std::string_view want2) {
     std::string_view attr;
     SceneNode *n = nodeOf(plug, attr);
     if (!n || n->type != "unitConversion" || (attr != want1 && attr != want2))
-      return false;
-    nodeName = plug.substr(0, plug.find('.'));
-    return true;
-  };
+      return "";
+    return plug.substr(0, plug.find('.'));
+  }
 
-  // One pass over the wires into expression nodes, one over the wires out of
-  // them: linear in the number of connections, however large the scene.
-  {
-    for (const auto &[dst, src] : byDest) {
-      std::string_view attr;
-      SceneNode *n = nodeOf(dst, attr);
-      if (!n || n->type != "expression")
-        continue;
-      MayaExpressionNode &e = out[n->expressionIndex];
-      unsigned index;
-      if (attr == "tim" || attr == "time") {
-        e.timeConnected = true;
-      } else if (indexedAttr(attr, "in", "input", index)) {
-        if (e.inputs.size() <= index)
-          e.inputs.resize(index + 1);
-        std::string plug = src;
-        double factor = 1.0;
-        std::string conv;
-        // Follow unitConversion nodes upstream (bounded: a cycle stops).
-        for (int hops = 0; hops < 16 && isConversion(plug, "o", "output", conv); ++hops) {
-          factor *= nodes[conv].conversionFactor;
-          auto up = byDest.find(conv + ".i");
-          if (up == byDest.end())
-            up = byDest.find(conv + ".input");
-          if (up == byDest.end()) {
-            plug.clear();
-            break;
-          }
-          plug = up->second;
-        }
-        e.inputs[index].plug = plug.empty() ? "" : canonicalPlugName(plug);
-        e.inputs[index].factor = factor;
-      }
+  /// The expression node output `plug` is (`e.out[3]`): its index, else -1.
+  long expressionOutput(const std::string &plug, unsigned &index) {
+    std::string_view attr;
+    SceneNode *n = nodeOf(plug, attr);
+    if (!n || n->type != "expression" || !indexedAttr(attr, "out", "output", index))
+      return -1;
+    return static_cast<long>(n->expressionIndex);
+  }
+
+  PlugUnit unitOf(const std::string &plug) {
+    PlugUnit unit = plugUnit(plug);
+    if (unit != PlugUnit::Unknown)
+      return unit;
+    const size_t dot = plug.find('.');
+    auto it = dot == std::string::npos
+                  ? customUnits_.end()
+                  : customUnits_.find(std::string(shortNodeName(std::string_view(plug).substr(0, dot))) +
+                                      plug.substr(dot));
+    return it == customUnits_.end() ? PlugUnit::Unknown : it->second;
+  }
+
+  /// A wire's compiled multiply from its plug's unit and its conversions.
+  void settleUnits(MayaWire &wire, bool input) {
+    const PlugUnit unit = unitOf(wire.plug);
+    const double maya = input ? kRadiansToDegrees : 1 / kRadiansToDegrees;
+    wire.angular = unit == PlugUnit::Angle ||
+                   (unit == PlugUnit::Unknown && wire.conversions > 0 &&
+                    near(wire.conversion, maya, kMayaConversionTolerance));
+    const double f = !wire.angular ? wire.conversion
+                     : input       ? wire.conversion / kRadiansToDegrees
+                                   : wire.conversion * kRadiansToDegrees;
+    wire.factor = near(f, 1.0, kFactorIsOne) ? 1.0 : f;
+  }
+
+  /// Checks a plug of an expression's wire where the scene names it.
+  void checkPlug(const std::string &written, size_t quote) {
+    size_t bad;
+    std::string message;
+    if (!checkPlugName(written, bad, message))
+      diag_.error(scan_.locationOf(stringByteOffset(text_, quote, bad)), message);
+    else if (!checkPlugName(canonicalPlugName(written), bad, message))
+      diag_.error(scan_.locationOf(quote + 1), message);
+  }
+
+  void resolveWiring() {
+    for (const Connection &c : connections_) {
+      const std::string source = keyOf(c.source), destination = keyOf(c.destination);
+      bySource_.emplace(source, std::make_pair(destination, &c));
+      byDestination_.emplace(destination, std::make_pair(source, &c));
     }
-    for (const auto &[src, dst] : bySource) {
-      std::string_view attr;
-      SceneNode *n = nodeOf(src, attr);
-      unsigned index;
-      if (!n || n->type != "expression" || !indexedAttr(attr, "out", "output", index))
-        continue;
-      MayaExpressionNode &e = out[n->expressionIndex];
-      if (e.outputs.size() <= index)
-        e.outputs.resize(index + 1);
-      std::string plug = dst;
-      double factor = 1.0;
-      std::string conv;
-      for (int hops = 0; hops < 16 && isConversion(plug, "i", "input", conv); ++hops) {
-        factor *= nodes[conv].conversionFactor;
-        auto down = bySource.find(conv + ".o");
-        if (down == bySource.end())
-          down = bySource.find(conv + ".output");
-        if (down == bySource.end()) {
-          plug.clear();
-          break;
-        }
-        plug = down->second;
+    // One pass over the wires out of expression nodes, one over the wires
+    // into them: linear in the number of connections, however large the scene.
+    for (const auto &[source, to] : bySource_)
+      resolveOutput(source, to.first, *to.second);
+    for (const auto &[destination, from] : byDestination_)
+      resolveInput(destination, from.first, *from.second);
+  }
+
+  void resolveOutput(const std::string &source, std::string plug, const Connection &c) {
+    unsigned index;
+    const long e = expressionOutput(source, index);
+    if (e < 0)
+      return;
+    MayaExpressionNode &node = out_[static_cast<size_t>(e)];
+    if (node.outputs.size() <= index)
+      node.outputs.resize(index + 1);
+    MayaExpressionNode::Output &o = node.outputs[index];
+    MayaWire wire;
+    size_t quote = c.destinationAt;
+    for (std::string conv; wire.conversions < 16 && !(conv = conversionNode(plug, "i", "input")).empty();) {
+      wire.conversion *= nodes_[conv].conversionFactor;
+      ++wire.conversions;
+      auto down = bySource_.find(conv + ".o");
+      if (down == bySource_.end())
+        down = bySource_.find(conv + ".output");
+      if (down == bySource_.end())
+        return; // a conversion leading nowhere
+      plug = down->second.first;
+      quote = down->second.second->destinationAt;
+    }
+    std::string_view attr;
+    SceneNode *target = nodeOf(plug, attr);
+    unsigned ignored;
+    if (target && target->type == "expression" && indexedAttr(attr, "in", "input", ignored)) {
+      if (o.plug.empty()) { // read by another expression: the plug is this node's own, for now
+        o.plug = node.name + ".output[" + std::to_string(index) + "]";
+        o.expression = true;
       }
-      if (plug.empty())
-        continue;
-      MayaExpressionNode::Output &o = e.outputs[index];
-      if (o.plug.empty()) {
-        o.plug = canonicalPlugName(plug);
-        o.factor = factor;
-      } else {
-        o.extraPlugs.push_back(canonicalPlugName(plug));
-      }
+      return;
+    }
+    checkPlug(plug, quote);
+    wire.plug = canonicalPlugName(plug);
+    settleUnits(wire, /*input=*/false);
+    if (o.plug.empty() || o.expression) {
+      static_cast<MayaWire &>(o) = wire;
+    } else {
+      o.extraPlugs.push_back(wire.plug);
     }
   }
-  return true;
+
+  void resolveInput(const std::string &destination, std::string plug, const Connection &c) {
+    std::string_view attr;
+    SceneNode *n = nodeOf(destination, attr);
+    if (!n || n->type != "expression")
+      return;
+    MayaExpressionNode &node = out_[n->expressionIndex];
+    unsigned index;
+    if (attr == "tim" || attr == "time") {
+      node.timeConnected = true;
+      return;
+    }
+    if (!indexedAttr(attr, "in", "input", index))
+      return;
+    if (node.inputs.size() <= index)
+      node.inputs.resize(index + 1);
+    MayaWire wire;
+    size_t quote = c.sourceAt;
+    for (std::string conv; wire.conversions < 16 && !(conv = conversionNode(plug, "o", "output")).empty();) {
+      wire.conversion *= nodes_[conv].conversionFactor;
+      ++wire.conversions;
+      auto up = byDestination_.find(conv + ".i");
+      if (up == byDestination_.end())
+        up = byDestination_.find(conv + ".input");
+      if (up == byDestination_.end())
+        return; // an input fed by a conversion of nothing: unconnected
+      plug = up->second.first;
+      quote = up->second.second->sourceAt;
+    }
+    MayaExpressionNode::Input &in = node.inputs[index];
+    unsigned outIndex;
+    if (const long writer = expressionOutput(plug, outIndex); writer >= 0) {
+      fromExpression(in, wire, out_[static_cast<size_t>(writer)], outIndex);
+      return;
+    }
+    checkPlug(plug, quote);
+    wire.plug = canonicalPlugName(plug);
+    settleUnits(wire, /*input=*/true);
+    static_cast<MayaWire &>(in) = wire;
+  }
+
+  /// An input wired from another expression's output k reads the plug that
+  /// output writes: the value written is (expression value) * g, so the
+  /// input reads it times conversion / g.
+  void fromExpression(MayaExpressionNode::Input &in, MayaWire wire,
+                      const MayaExpressionNode &writer, unsigned k) {
+    const MayaExpressionNode::Output *o = k < writer.outputs.size() ? &writer.outputs[k] : nullptr;
+    wire.plug = o && !o->plug.empty() ? o->plug : writer.name + ".output[" + std::to_string(k) + "]";
+    const double g = o && !o->plug.empty() ? o->factor : 1.0;
+    if (g == 0) {
+      diag_.error(writer.loc, "expression '" + writer.name + "': .O[" + std::to_string(k) +
+                                  "] is read by another expression through a unitConversion of "
+                                  "factor 0, which leaves nothing to read");
+      return;
+    }
+    const double f = wire.conversion / g;
+    wire.factor = near(f, 1.0, kFactorIsOne) ? 1.0 : f;
+    wire.expression = true;
+    static_cast<MayaWire &>(in) = wire;
+  }
+
+  uint32_t fileId_;
+  const SourceManager &sm_;
+  const std::string &text_;
+  DiagnosticEngine &diag_;
+  Scanner scan_;
+  std::vector<MayaExpressionNode> &out_;
+  MayaSceneUnits units_;
+  std::unordered_map<std::string, SceneNode> nodes_; // expression and unitConversion nodes
+  std::unordered_map<std::string, uint32_t> createdAt_; // parent|name -> createNode line
+  std::unordered_map<std::string, PlugUnit> customUnits_; // node.attr -> unit (addAttr)
+  std::vector<Connection> connections_;
+  std::multimap<std::string, std::pair<std::string, const Connection *>> bySource_, byDestination_;
+  std::string current_; // the node setAttr applies to
+  bool currentKept_ = false;
+};
+
+} // namespace
+
+bool scanMayaAscii(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &diag,
+                   std::vector<MayaExpressionNode> &out, MayaSceneUnits *units) {
+  MayaSceneUnits ignored;
+  return SceneReader(fileId, sm, diag, out).read(units ? *units : ignored);
+}
+
+std::string describeWireUnits(const MayaWire &wire, bool input) {
+  auto factor = [](double f) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "x%.9g", f);
+    return std::string(buf);
+  };
+  std::string text = wire.factor != 1.0 ? factor(wire.factor) : "";
+  std::string why;
+  if (wire.conversions > 0) {
+    why = "unitConversion " + factor(wire.conversion);
+    if (wire.angular)
+      why += wire.factor == 1.0 ? (input ? ": reads degrees" : ": writes degrees") : " of radians";
+  } else if (wire.angular) {
+    why = input ? "no unitConversion: reads radians" : "no unitConversion: writes radians";
+  }
+  if (!why.empty())
+    text += (text.empty() ? "(" : " (") + why + ")";
+  return text;
 }
 
 namespace {
@@ -589,6 +911,18 @@ bool expressionFromNode(MayaExpressionNode node, uint32_t fileId, SourceManager 
     MayaExpressionNode::Output &o = node.outputs[k];
     if (o.plug.empty())
       o.plug = node.name + ".output[" + std::to_string(k) + "]";
+    if (o.plug.compare(0, node.name.size() + 1, node.name + ".") == 0) {
+      // The node's own plug: its name is checked where createNode gives it.
+      size_t bad;
+      std::string message;
+      if (!checkPlugName(o.plug, bad, message)) {
+        const size_t at = bad < node.name.size()
+                              ? stringByteOffset(sm.text(fileId), node.nameAt, bad)
+                              : node.nameAt;
+        diag.error(sm.locForOffset(fileId, at), message);
+        return false;
+      }
+    }
     for (const std::string &extra : o.extraPlugs)
       diag.warning(node.loc, "expression '" + node.name + "': .O[" + std::to_string(k) +
                                  "] also drives '" + extra +
@@ -615,22 +949,33 @@ bool expressionFromNode(MayaExpressionNode node, uint32_t fileId, SourceManager 
 }
 
 bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
-                         std::vector<ast::Expression> &out) {
+                         std::vector<ast::Expression> &out, bool allowEmpty) {
   std::vector<MayaExpressionNode> nodes;
   if (!scanMayaAscii(fileId, sm, diag, nodes))
     return false;
   bool ok = true;
+  unsigned withText = 0;
   for (MayaExpressionNode &node : nodes) {
     if (!node.hasIxp) {
       diag.warning(node.loc, "expression node '" + node.name + "' has no .ixp text; skipped");
       continue;
     }
+    ++withText;
     ast::Expression e;
     if (!expressionFromNode(node, fileId, sm, diag, e)) {
       ok = false;
       continue;
     }
     out.push_back(std::move(e));
+  }
+  if (withText == 0 && !allowEmpty) {
+    // A scene that compiles to nothing is more likely the wrong file than an empty rig.
+    diag.errorInFile(sm.name(fileId),
+                     (nodes.empty() ? std::string("the scene has no expression node")
+                                    : "none of the scene's " + std::to_string(nodes.size()) +
+                                          " expression nodes has .ixp text") +
+                         ": nothing to compile (--allow-empty accepts a scene without one)");
+    return false;
   }
   return ok;
 }

@@ -5,6 +5,8 @@
 // splitting statements without building a scene graph, and keeps only what
 // expression nodes need:
 //
+//   //Maya ASCII 2018 scene                           the header every scene has
+//   currentUnit -l centimeter -a degree -t film;      the scene's UI units
 //   createNode expression -n "jaw_driven_ex";         a node and its name
 //     setAttr ".ixp" -type "string" ( "a" + "b" );    its internal text (MEL
 //                                                     string escapes, split
@@ -15,16 +17,40 @@
 //   connectAttr "Tongue_M.rx" "unitConversion570.i";  the wiring
 //   connectAttr "unitConversion570.o" "tongue_rotate_ex.in[0]";
 //
-// Wires through unitConversion nodes are followed to the real plug and their
-// factor is folded into the expression: an input reads `plug * cf`, an output
-// writes `value * cf`, so the compiled rig reads and writes Maya's internal
-// units exactly as the scene does. An input with neither a connection nor a
-// stored value reads 0, as in Maya. An unconnected output is named after the
-// expression node's own plug (`node.output[3]`).
+// A file that does not start with the `//Maya ASCII` header, or whose
+// statements do not start with a MEL command name, is not a scene and is an
+// error; so are two createNode of one name (Maya renames or refuses the
+// second).
+//
+// Units. rigc's plugs hold degrees and centimetres (docs/language.md,
+// "Units"). Inside Maya an angle is radians and a distance centimetres; a
+// unitConversion node multiplies that internal value by its factor, and an
+// expression sees what arrives at its input. So a wire from plug P through
+// unitConversion nodes of factor product F gives the expression
+//   P * F              when P is a distance or unitless, and
+//   P * (pi/180) * F   when P is an angle,
+// which for the unitConversion Maya inserts (F = 180/pi) is P itself: the
+// expression reads degrees. A wire with no unitConversion is F = 1 (Maya
+// inserts none where the expression sees the internal unit: a scene in
+// radians, or an expression made with Convert units: None), so an angle
+// reads as radians. Outputs are the same in reverse: the plug gets
+// value * F, times 180/pi for an angle. A plug is an angle when it is one of
+// the transform and joint angles (rigc/PlugName.h), a custom attribute the
+// scene adds as `doubleAngle`, or an attribute rigc does not know that
+// Maya's own conversion (180/pi into an expression, pi/180 out of one) is
+// wired to. Where the result is 1 within 1e-9 no multiply is compiled.
+//
+// An expression output wired straight into another expression's input (or
+// through unitConversion nodes) is one plug: the first writes it, the second
+// reads it, so the dependency is kept. The plug is the output's first
+// destination that is not an expression, else the node's own
+// `node.output[k]`. An input with neither a connection nor a stored value
+// reads 0, as in Maya. An unconnected output is named `node.output[k]`.
 //
 // Plug names are canonical (rigc/PlugName.h, canonicalPlugName): short
 // attribute names become long ones (`rx` -> `rotateX`), so one channel has
-// one name.
+// one name; each plug a compiled expression uses is checked with
+// checkPlugName where the scene names it.
 //
 //===----------------------------------------------------------------------===//
 #pragma once
@@ -38,33 +64,47 @@
 
 namespace rigc::frontend {
 
+/// The scene's `currentUnit` line (Maya's defaults when it has none).
+struct MayaSceneUnits {
+  std::string linear = "centimeter", angle = "degree", time = "film";
+  bool declared = false; ///< the scene has a currentUnit line
+};
+
+/// One end of an expression node's wire, after unitConversion nodes.
+struct MayaWire {
+  std::string plug;          ///< canonical plug name; "" when unconnected
+  double factor = 1.0;       ///< compiled multiply (in rigc's units), 1 for none
+  double conversion = 1.0;   ///< product of the unitConversion factors on the wire
+  unsigned conversions = 0;  ///< how many unitConversion nodes the wire passes
+  bool angular = false;      ///< the plug is an angle (degrees in rigc, radians in Maya)
+  bool expression = false;   ///< the plug is (input) written by / (output) read by another expression
+};
+
 /// One expression node found in a scene, before its text is parsed.
 struct MayaExpressionNode {
   std::string name;
   SourceLoc loc;                        ///< its createNode statement
+  size_t nameAt = 0;                    ///< file offset of the quote opening its -n name
   std::string ixp;                      ///< decoded internal text
   std::vector<size_t> ixpOffsets;       ///< file offset of each byte of ixp
   bool hasIxp = false;
-  struct Input {
-    std::string plug;                   ///< "" when unconnected
-    double factor = 1.0;                ///< product of unitConversion factors
+  struct Input : MayaWire {
     std::optional<double> constant;     ///< a value stored with setAttr ".in[n]"
   };
-  struct Output {
-    std::string plug;
-    double factor = 1.0;
-    std::vector<std::string> extraPlugs;///< further destinations (fan-out)
+  struct Output : MayaWire {
+    std::vector<std::string> extraPlugs;///< further destinations (fan-out), not compiled
   };
   std::vector<Input> inputs;
   std::vector<Output> outputs;
   bool timeConnected = false;           ///< .tim wired from a time node
 };
 
-/// Scans a registered .ma buffer. Reports malformed statements it needs
-/// (an unterminated string in a setAttr of an expression node, say); skips
-/// everything else.
+/// Scans a registered .ma buffer: checks it is a scene (header, statements),
+/// reports malformed statements it needs (an unterminated string, a node
+/// created twice, a bad plug name on an expression's wire) and skips
+/// everything else. `units`, when given, gets the scene's currentUnit.
 bool scanMayaAscii(uint32_t fileId, const SourceManager &sm, DiagnosticEngine &diag,
-                   std::vector<MayaExpressionNode> &out);
+                   std::vector<MayaExpressionNode> &out, MayaSceneUnits *units = nullptr);
 
 /// Parses one scanned node into an expression, unit factors and stored
 /// constants folded in. Returns false after diagnosing.
@@ -72,8 +112,13 @@ bool expressionFromNode(MayaExpressionNode node, uint32_t fileId, SourceManager 
                         DiagnosticEngine &diag, ast::Expression &e);
 
 /// Scans and parses: one ast::Expression per expression node (nodes that do
-/// not parse are diagnosed and left out; the result is then false).
+/// not parse are diagnosed and left out; the result is then false). A scene
+/// with no expression node to compile is an error unless `allowEmpty`.
 bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
-                         std::vector<ast::Expression> &out);
+                         std::vector<ast::Expression> &out, bool allowEmpty = false);
+
+/// How `--list` shows a wire's units: "" for a plain wire, else e.g.
+/// "x0.1 (unitConversion x0.1)" or "(unitConversion x57.2957795: reads degrees)".
+std::string describeWireUnits(const MayaWire &wire, bool input);
 
 } // namespace rigc::frontend

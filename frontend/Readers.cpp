@@ -460,7 +460,7 @@ bool parseInternal(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
 }
 
 bool readXmlBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
-                   std::vector<ast::Expression> &out) {
+                   std::vector<ast::Expression> &out, bool allowEmpty) {
   const std::string &text = sm.text(fileId);
   tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
@@ -511,8 +511,9 @@ bool readXmlBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
     if (el)
       el = el->NextSiblingElement();
   }
-  if (found == 0) {
-    diag.errorInFile(sm.name(fileId), "no <expression> elements found");
+  if (found == 0 && !allowEmpty) {
+    diag.errorInFile(sm.name(fileId), "no <expression> elements found (--allow-empty accepts a "
+                                      "file without one)");
     return false;
   }
   return ok;
@@ -593,27 +594,68 @@ bool readExprBuffer(uint32_t fileId, const std::string &name, SourceManager &sm,
   return ok;
 }
 
-bool readFile(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
-              std::vector<ast::Expression> &out) {
+bool parseInputKind(std::string_view name, InputKind &kind) {
+  if (name == "xml")
+    kind = InputKind::Xml;
+  else if (name == "expr")
+    kind = InputKind::Expr;
+  else if (name == "ma")
+    kind = InputKind::MayaAscii;
+  else
+    return false;
+  return true;
+}
+
+namespace {
+/// The kind a file's extension names; false (after diagnosing) for others.
+bool kindFromName(const std::string &path, InputKind &kind, DiagnosticEngine &diag) {
+  if (path == kStdinPath) {
+    diag.errorInFile(kStdinName, "standard input has no extension to tell its kind: give -x xml, "
+                                 "-x expr or -x ma");
+    return false;
+  }
   std::string ext = std::filesystem::path(path).extension().string();
   for (char &c : ext)
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".xml" && ext != ".expr" && ext != ".ma") {
-    diag.errorInFile(path, "unsupported input type '" + ext + "': expected .xml (expression "
-                           "export), .expr (Expression Editor text) or .ma (Maya ASCII scene)");
+  if (ext == ".xml" || ext == ".dae") {
+    kind = InputKind::Xml; // a COLLADA export holds the <expression> elements too
+  } else if (ext == ".expr") {
+    kind = InputKind::Expr;
+  } else if (ext == ".ma") {
+    kind = InputKind::MayaAscii;
+  } else {
+    diag.errorInFile(path, "unsupported input type '" + ext + "': expected .xml or .dae "
+                           "(expression export), .expr (Expression Editor text) or .ma (Maya "
+                           "ASCII scene); -x xml|expr|ma reads any file as one of them" +
+                           std::string(ext == ".mb" ? "; a Maya binary scene must be saved as "
+                                                      "Maya ASCII" : ""));
     return false;
   }
+  return true;
+}
+} // namespace
+
+bool readFile(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
+              std::vector<ast::Expression> &out, const ReadOptions &options) {
+  InputKind kind = options.kind;
+  if (kind == InputKind::FromName && !kindFromName(path, kind, diag))
+    return false;
   std::string error;
   uint32_t fileId = sm.addFile(path, error);
   if (fileId == 0) {
-    diag.errorInFile(path, error);
+    diag.errorInFile(path == kStdinPath ? kStdinName : path, error);
     return false;
   }
-  if (ext == ".xml")
-    return readXmlBuffer(fileId, sm, diag, out);
-  if (ext == ".ma")
-    return readMayaAsciiBuffer(fileId, sm, diag, out);
-  return readExprBuffer(fileId, fileStem(path), sm, diag, out);
+  switch (kind) {
+  case InputKind::Xml:
+    return readXmlBuffer(fileId, sm, diag, out, options.allowEmpty);
+  case InputKind::MayaAscii:
+    return readMayaAsciiBuffer(fileId, sm, diag, out, options.allowEmpty);
+  case InputKind::Expr:
+  case InputKind::FromName:
+    break;
+  }
+  return readExprBuffer(fileId, path == kStdinPath ? "stdin" : fileStem(path), sm, diag, out);
 }
 
 } // namespace rigc::frontend

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <ostream>
 #include <sstream>
 
@@ -38,28 +39,46 @@ namespace {
 constexpr size_t kMaxSourceFileBytes = size_t(64) << 20;
 } // namespace
 
+namespace {
+/// Reads `in` in chunks and stops past the limit, so a huge (or endless,
+/// e.g. a pipe) input is refused with a message instead of exhausting memory.
+bool readStream(std::istream &in, const std::string &name, std::string &text, std::string &error) {
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxSourceFileBytes) {
+      error = "file '" + name + "' is larger than " + std::to_string(kMaxSourceFileBytes >> 20) +
+              " MiB, the limit for one input";
+      return false;
+    }
+  }
+  if (in.bad()) {
+    error = "cannot read file '" + name + "'";
+    return false;
+  }
+  return true;
+}
+} // namespace
+
 uint32_t SourceManager::addFile(const std::string &path, std::string &error) {
+  std::string text;
+  if (path == kStdinPath) {
+    if (stdinRead_) {
+      error = "standard input ('-') can be read only once";
+      return 0;
+    }
+    stdinRead_ = true;
+    if (!readStream(std::cin, kStdinName, text, error))
+      return 0;
+    return addBuffer(kStdinName, std::move(text));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = "cannot open file '" + path + "'";
     return 0;
   }
-  // Read in chunks and stop past the limit, so a huge (or endless, e.g. a
-  // pipe) input is refused with a message instead of exhausting memory.
-  std::string text;
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxSourceFileBytes) {
-      error = "file '" + path + "' is larger than " + std::to_string(kMaxSourceFileBytes >> 20) +
-              " MiB, the limit for one input";
-      return 0;
-    }
-  }
-  if (in.bad()) {
-    error = "cannot read file '" + path + "'";
+  if (!readStream(in, path, text, error))
     return 0;
-  }
   return addBuffer(path, std::move(text));
 }
 

@@ -37,6 +37,8 @@ public:
   /// Registers a buffer and returns its id (never 0).
   uint32_t addBuffer(std::string name, std::string text);
   /// Reads a file from disk; returns 0 and sets `error` when it cannot be read.
+  /// The path "-" is standard input, named "<stdin>" in diagnostics; it can be
+  /// read once.
   uint32_t addFile(const std::string &path, std::string &error);
 
   const std::string &name(uint32_t fileId) const;
@@ -63,7 +65,12 @@ private:
     std::vector<size_t> lineStarts;
   };
   std::vector<Buffer> buffers_;
+  bool stdinRead_ = false;
 };
+
+/// The path meaning standard input, and the name diagnostics give it.
+inline constexpr const char *kStdinPath = "-";
+inline constexpr const char *kStdinName = "<stdin>";
 
 enum class Severity { Error, Warning, Note };
 

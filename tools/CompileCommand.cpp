@@ -18,6 +18,7 @@
 #include "ir/Rig.h"
 #include "passes/PassManager.h"
 #include "tools/PassOptions.h"
+#include "tools/ReaderOptions.h"
 #include "tools/ToolSupport.h"
 #include "backend/CppEmitter.h"
 #include "backend/DotEmitter.h"
@@ -46,18 +47,13 @@ struct CompileOptions {
   std::string plugNames = "keep";
   std::string cppNamespace = "rig";
   PassFlags passes;
+  ReaderFlags reader;
 };
 
 backend::RigFileOptions rigFileOptions(const CompileOptions &o) {
   backend::RigFileOptions r;
   r.plugNames = o.plugNames != "strip";
   return r;
-}
-
-std::string formatFactor(double f) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "x%.9g", f);
-  return buf;
 }
 
 /// First line of the first error in a diagnostics text.
@@ -88,12 +84,13 @@ int listExpressions(const CompileOptions &o) {
   };
   for (const std::string &path : o.inputs) {
     std::string ext = path.size() > 3 ? path.substr(path.size() - 3) : "";
-    if (ext != ".ma") {
+    const frontend::InputKind kind = o.reader.options.kind;
+    if (kind == frontend::InputKind::FromName ? ext != ".ma" : kind != frontend::InputKind::MayaAscii) {
       std::ostringstream errs;
       DiagnosticEngine quiet(sm, errs);
       std::vector<ast::Expression> exprs;
-      bool ok = frontend::readFile(path, sm, quiet, exprs);
-      os << path << ": " << exprs.size() << " expressions\n";
+      bool ok = frontend::readFile(path, sm, quiet, exprs, o.reader.options);
+      os << (path == kStdinPath ? kStdinName : path) << ": " << exprs.size() << " expressions\n";
       for (const ast::Expression &e : exprs) {
         std::ostringstream lowerErrs;
         DiagnosticEngine d(sm, lowerErrs);
@@ -112,13 +109,16 @@ int listExpressions(const CompileOptions &o) {
     std::string error;
     uint32_t id = sm.addFile(path, error);
     if (id == 0) {
-      diag.errorInFile(path, error);
+      diag.errorInFile(path == kStdinPath ? kStdinName : path, error);
       return 1;
     }
     std::vector<frontend::MayaExpressionNode> nodes;
-    if (!frontend::scanMayaAscii(id, sm, diag, nodes))
+    frontend::MayaSceneUnits units;
+    if (!frontend::scanMayaAscii(id, sm, diag, nodes, &units))
       return 1;
-    os << path << ": " << nodes.size() << " expression nodes\n";
+    os << sm.name(id) << ": " << nodes.size() << " expression nodes (scene units " << units.linear << ", "
+       << units.angle << ", " << units.time << (units.declared ? "" : ": Maya's defaults")
+       << "; plugs in centimetres and degrees)\n";
     for (const frontend::MayaExpressionNode &node : nodes) {
       std::ostringstream errs;
       DiagnosticEngine d(sm, errs);
@@ -132,16 +132,19 @@ int listExpressions(const CompileOptions &o) {
       for (size_t k = 0; k < node.inputs.size(); ++k) {
         const auto &in = node.inputs[k];
         os << "    in[" << k << "]  ";
-        if (!in.plug.empty())
-          os << in.plug << (in.factor != 1.0 ? "  " + formatFactor(in.factor) : "");
-        else
+        if (!in.plug.empty()) {
+          std::string units = frontend::describeWireUnits(in, /*input=*/true);
+          os << in.plug << (units.empty() ? "" : "  " + units);
+        } else {
           os << "= " << (in.constant ? *in.constant : 0.0) << (in.constant ? "" : " (unset)");
+        }
         os << "\n";
       }
       for (size_t k = 0; k < node.outputs.size(); ++k) {
         const auto &out = node.outputs[k];
+        std::string units = frontend::describeWireUnits(out, /*input=*/false);
         os << "    out[" << k << "] " << (out.plug.empty() ? "(unconnected)" : out.plug)
-           << (out.factor != 1.0 ? "  " + formatFactor(out.factor) : "") << "\n";
+           << (units.empty() ? "" : "  " + units) << "\n";
       }
       if (node.timeConnected)
         os << "    time  connected (`time` and `frame` are inputs the caller supplies)\n";
@@ -176,7 +179,8 @@ bool writeDepfile(const CompileOptions &o) {
   DiagnosticEngine diag(sm, std::cerr);
   std::string text = depfileWord(o.output) + ":";
   for (const std::string &input : o.inputs)
-    text += " " + depfileWord(input);
+    if (input != kStdinPath) // standard input is no file a build system can watch
+      text += " " + depfileWord(input);
   text += "\n";
   return writeOutput(o.depfile, text, diag);
 }
@@ -203,7 +207,9 @@ bool bytecodeStats(const ir::Module &lowered, int level, bool strictFp,
 static int compileInputs(CompileOptions o);
 
 /// Compiles, then writes the depfile only when the output was written.
-static int runCompile(const CompileOptions &o) {
+static int runCompile(CompileOptions o) {
+  if (int usage = resolveReaderFlags("compile", o.inputs, o.reader))
+    return usage;
   if (!o.depfile.empty() && (o.output.empty() || o.output == "-" || o.list)) {
     std::cerr << "rigc compile: error: --depfile needs -o FILE (the output the depfile names)"
               << (o.list ? " and no --list" : "") << "\n";
@@ -233,7 +239,7 @@ static int compileInputs(CompileOptions o) {
     std::vector<ast::Expression> expressions;
     bool ok = true;
     for (const std::string &path : o.inputs)
-      ok &= frontend::readFile(path, sm, diag, expressions);
+      ok &= frontend::readFile(path, sm, diag, expressions, o.reader.options);
     if (!ok || diag.errorCount() != 0)
       return 1;
     std::string text;
@@ -243,7 +249,7 @@ static int compileInputs(CompileOptions o) {
   }
 
   ir::Module module;
-  if (!loadExpressionFiles(o.inputs, sm, diag, module))
+  if (!loadExpressionFiles(o.inputs, sm, diag, module, o.reader.options))
     return 1;
   ir::Module lowered;
   if (o.stats) {
@@ -330,7 +336,11 @@ void addCompileCommand(CLI::App &app, int &exitCode) {
   auto opts = std::make_shared<CompileOptions>();
   CLI::App *cmd = app.add_subcommand(
       "compile", "Compile expression files (.xml export, .expr Expression Editor text, .ma scene)");
-  cmd->add_option("files", opts->inputs, "Expression files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("files", opts->inputs, "Expression files (.xml, .dae, .expr, .ma; - for standard "
+                                         "input, with -x)")
+      ->required()
+      ->check(existingFileOrStdin());
+  addReaderFlags(*cmd, opts->reader);
   cmd->add_option("-o,--output", opts->output, "Output file (default: stdout)");
   cmd->add_option("--emit", opts->emit,
                   "What to write: bytecode (default), ir, ast, cpp, json, dot")

@@ -16,6 +16,7 @@
 #include "ir/Rig.h"
 #include "tools/EngineRunner.h"
 #include "tools/PassOptions.h"
+#include "tools/ReaderOptions.h"
 #include "tools/ToolSupport.h"
 #include "backend/CppEngine.h"
 
@@ -33,18 +34,21 @@ struct EvalOptions {
   std::string output = "-";
   std::string engine;
   PassFlags passes;
+  ReaderFlags reader;
 };
 } // namespace
 
-static int runEval(const EvalOptions &o) {
+static int runEval(EvalOptions o) {
+  if (int usage = resolveReaderFlags("eval", o.inputs, o.reader))
+    return usage;
   SourceManager sm;
   DiagnosticEngine diag(sm, std::cerr);
   std::map<std::string, float> inputs, outputs;
   if (!o.values.empty() && !readInputValues(o.values, sm, diag, inputs))
     return 1;
 
-  // A compiled rig: one .rigb file, evaluated by a VM.
-  if (o.inputs.size() == 1) {
+  // A compiled rig: one .rigb file, evaluated by a VM (unless -x says what the file is).
+  if (o.inputs.size() == 1 && o.inputs[0] != kStdinPath && o.reader.kind.empty()) {
     std::vector<uint8_t> bytes;
     if (!readBinaryFile(o.inputs[0], bytes, diag))
       return 1;
@@ -62,7 +66,7 @@ static int runEval(const EvalOptions &o) {
   }
 
   ir::Module module;
-  if (!loadExpressionFiles(o.inputs, sm, diag, module))
+  if (!loadExpressionFiles(o.inputs, sm, diag, module, o.reader.options))
     return 1;
   if (!runPasses(module, o.passes, diag, std::cerr))
     return 1;
@@ -87,9 +91,11 @@ void addEvalCommand(CLI::App &app, int &exitCode) {
   CLI::App *cmd = app.add_subcommand(
       "eval", "Evaluate a rig (expression files or a compiled .rigb) on plug values and print "
               "its outputs");
-  cmd->add_option("files", opts->inputs, "Expression files, or one compiled .rigb")
+  cmd->add_option("files", opts->inputs,
+                  "Expression files (- for standard input, with -x), or one compiled .rigb")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(existingFileOrStdin());
+  addReaderFlags(*cmd, opts->reader);
   cmd->add_option("--inputs", opts->values, "JSON object: plug name -> value")
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", opts->output, "Output file (default: stdout)");

@@ -26,6 +26,7 @@
 #include "rigc/Character.h"
 #include "tools/EngineRunner.h"
 #include "tools/PassOptions.h"
+#include "tools/ReaderOptions.h"
 #include "tools/ToolSupport.h"
 
 #include <CLI/CLI.hpp>
@@ -50,6 +51,7 @@ struct PoseOptions {
   bool channels = false;
   bool skinning = false;
   PassFlags passes;
+  ReaderFlags reader;
 };
 
 bool looksLikeCharacterFile(const std::vector<uint8_t> &bytes) {
@@ -80,7 +82,7 @@ bool compileCharacter(const PoseOptions &o, SourceManager &sm, DiagnosticEngine 
   }
   if (rigb.empty()) {
     ir::Module module;
-    if (!loadExpressionFiles(rig.expressionFiles, sm, diag, module) ||
+    if (!loadExpressionFiles(rig.expressionFiles, sm, diag, module, o.reader.options) ||
         !runPasses(module, o.passes, diag, std::cerr) ||
         !backend::writeRigFile(module, rigb, diag))
       return false;
@@ -88,7 +90,9 @@ bool compileCharacter(const PoseOptions &o, SourceManager &sm, DiagnosticEngine 
   return backend::writeCharacterFile(rig, rigb, character, diag);
 }
 
-int runPose(const PoseOptions &o) {
+int runPose(PoseOptions o) {
+  if (int usage = resolveReaderFlags("pose", {}, o.reader))
+    return usage;
   SourceManager sm;
   DiagnosticEngine diag(sm, std::cerr);
   std::vector<uint8_t> bytes;
@@ -208,6 +212,8 @@ void addPoseCommand(CLI::App &app, int &exitCode) {
   cmd->add_option("--write-character", opts->writeCharacter,
                   "Write the compiled character (.rigc: skeleton + bytecode) an engine loads");
   addPassFlags(*cmd, opts->passes, /*withOptLevels=*/true);
+  // -x and --allow-empty apply to the expression files the rig description lists.
+  addReaderFlags(*cmd, opts->reader);
   cmd->callback([opts, &exitCode] { exitCode = runPose(*opts); });
 }
 

@@ -18,11 +18,12 @@
 namespace rigc::tools {
 
 bool loadExpressionFiles(const std::vector<std::string> &paths, SourceManager &sm,
-                         DiagnosticEngine &diag, ir::Module &module) {
+                         DiagnosticEngine &diag, ir::Module &module,
+                         const frontend::ReadOptions &options) {
   std::vector<ast::Expression> expressions;
   bool ok = true;
   for (const std::string &path : paths)
-    ok &= frontend::readFile(path, sm, diag, expressions);
+    ok &= frontend::readFile(path, sm, diag, expressions, options);
   if (!ok || diag.errorCount() != 0)
     return false;
   std::set<std::string> used;

@@ -7,6 +7,7 @@
 //===----------------------------------------------------------------------===//
 #pragma once
 
+#include "frontend/Frontend.h"
 #include "ir/IR.h"
 #include "support/Diagnostics.h"
 
@@ -16,11 +17,12 @@
 
 namespace rigc::tools {
 
-/// Reads expression files (any format the frontend reads) and lowers each
-/// expression to one function of `module`, giving functions unique names.
-/// Returns false after diagnosing.
+/// Reads expression files (any format the frontend reads, as `options` say)
+/// and lowers each expression to one function of `module`, giving functions
+/// unique names. Returns false after diagnosing.
 bool loadExpressionFiles(const std::vector<std::string> &paths, SourceManager &sm,
-                         DiagnosticEngine &diag, ir::Module &module);
+                         DiagnosticEngine &diag, ir::Module &module,
+                         const frontend::ReadOptions &options = {});
 
 /// Writes `data` to `path` through a temporary file renamed into place, so a
 /// failed run never leaves a partial file. "-" or "" means stdout.

@@ -1,11 +1,11 @@
 //Maya ASCII 2018 scene
 //Name: arm.ma
 //Codeset: UTF-8
-// A small arm for docs/tutorial.md: two helper-bone expressions, written as
-// Maya saves them. The elbow corrective reads the forearm's bend through a
-// unitConversion node (Maya stores rotations in radians and converts them to
-// degrees, x57.2958, for an expression); the twist expression writes a
-// rotation back through another one (degrees -> radians, x0.0174533).
+// A small arm for docs/tutorial.md: two helper-bone expressions, written as Maya
+// saves them. The elbow corrective reads the forearm's bend through a unitConversion
+// (Maya's radians to the degrees an expression sees, x57.2958); the twist writes a
+// rotation back through another (degrees -> radians, x0.0174533). rigc's plugs hold
+// degrees, as the channel box shows, so both compile to no multiply.
 // L_Arm.elbowPush is a plain float attribute (no conversion).
 requires maya "2018";
 currentUnit -l centimeter -a degree -t film;

@@ -190,6 +190,15 @@ maya = [
     Case('ixp-not-string', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" 3;\n'), 3, '".ixp"', "expression 'e1': .ixp is not a string value", length=1),
     Case('maya-named-read', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" ".O[0] = B.ty;";\nconnectAttr "e1.out[0]" "A.tx";\n'), 3, 'B.ty', "plug 'B.ty' in the internal text of expression 'e1': .ixp reads inputs as .I[n]"),
     Case('maya-named-write', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" "A.tx = 1;";\n'), 3, 'A.tx', "plug 'A.tx' assigned in the internal text of expression 'e1': .ixp writes outputs as .O[n]"),
+    # Maya refuses or renames a second node of one name; rigc names both lines.
+    Case('maya-duplicate-node', 'ma', ma('createNode joint -n "J";\ncreateNode transform -n "K";\ncreateNode joint -n "J";\n'), 4, 'createNode', "a node named 'J' is created twice, at line 2 and line 4 (Maya renames or refuses the second)", length=1),
+    # A statement that does not start with a command name: not a scene.
+    Case('maya-not-a-statement', 'ma', ma('createNode joint -n "J";\n{ 3 + 4 };\n'), 3, '{', "expected a MEL command at the start of a statement, found '{': this is not a Maya ASCII scene", length=1),
+    # Plug names are checked where the scene names them (rigc/PlugName.h): the byte, and a name
+    # longer than 1024 bytes at its 1025th byte.
+    Case('maya-bad-plug-byte', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" ".O[0] = .I[0];";\nconnectAttr "Driver-1.tx" "e1.in[0]";\nconnectAttr "e1.out[0]" "A.tx";\n'), 4, '-', "plug name 'Driver-1.tx' has byte 0x2D ('-') at offset 6; plug names are ASCII letters, digits and _ : | . [ ]"),
+    Case('maya-long-plug', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" ".O[0] = 1;";\nconnectAttr "e1.out[0]" "' + 'N' * 1100 + '.tx";\n'), 4, 'N', "plug name '" + 'N' * 77 + "...' is 1103 bytes long; at most 1024 fit", nth=1024),
+    Case('maya-bad-node-name', 'ma', ma('createNode expression -n "my expr";\n\tsetAttr ".ixp" -type "string" ".O[0] = 1;";\n'), 2, ' expr"', "plug name 'my expr.output[0]' has byte 0x20 at offset 2; plug names are ASCII letters, digits and _ : | . [ ]", length=1),
 ]
 maya += [
     Case('maya-fan-out', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" ".O[0] = 1;";\nconnectAttr "e1.out[0]" "A.tx";\nconnectAttr "e1.out[0]" "C.tx";\n'), 2, 'createNode', "expression 'e1': .O[0] also drives 'C.translateX'; only its first destination 'A.translateX' is compiled", length=1, severity='warning'),

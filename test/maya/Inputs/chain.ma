@@ -1,0 +1,24 @@
+//Maya ASCII 2018 scene
+requires maya "2018";
+currentUnit -l centimeter -a degree -t film;
+createNode expression -n "double_ex";
+	setAttr ".ixp" -type "string" ".O[0] = .I[0] * 2;";
+createNode expression -n "plus_ex";
+	setAttr ".ixp" -type "string" ".O[0] = .I[0] + 1;";
+createNode expression -n "twist_ex";
+	setAttr ".ixp" -type "string" ".O[0] = .I[0] / 2;";
+createNode expression -n "half_twist_ex";
+	setAttr ".ixp" -type "string" ".O[0] = .I[0] + 10;";
+createNode unitConversion -n "unitConversion1";
+	setAttr ".cf" 0.017453292519943295;
+createNode unitConversion -n "unitConversion2";
+	setAttr ".cf" 57.295779513082323;
+connectAttr "B.ty" "double_ex.in[0]";
+connectAttr "double_ex.out[0]" "plus_ex.in[0]";
+connectAttr "plus_ex.out[0]" "C.ty";
+connectAttr "J.rx" "unitConversion2.i";
+connectAttr "unitConversion2.o" "twist_ex.in[0]";
+connectAttr "twist_ex.out[0]" "unitConversion1.i";
+connectAttr "unitConversion1.o" "K.rx";
+connectAttr "twist_ex.out[0]" "half_twist_ex.in[0]";
+connectAttr "half_twist_ex.out[0]" "L.tx";
