@@ -4,11 +4,14 @@
 //
 //  * internal text (`.I[n]` / `.O[n]`), as Maya stores it in `.ixp`;
 //  * the XML export of the seed talk: `<expression ixp=".." o0=".." i0=".."
-//    init=".." id=".."/>` elements anywhere in a document. tinyxml2 checks the
-//    document and walks it; the `ixp` text is then decoded again from the raw
-//    file with a map from each decoded byte to the file offset it came from,
-//    so an error inside `ixp` points at its line:column in the .xml file even
-//    when the attribute spells newlines as `&#13;&#10;` and `<` as `&lt;`;
+//    init=".." id=".."/>` elements anywhere in a document (a COLLADA .dae
+//    too). tinyxml2 checks the document; frontend/XmlWalk.h walks the raw
+//    text to the same elements and decodes every attribute from its raw
+//    position with a map from each decoded byte to the file offset it came
+//    from (checked equal to tinyxml2's value), so an error inside `ixp`
+//    points at its line:column in the .xml file even when the attribute
+//    spells newlines as `&#13;&#10;` and `<` as `&lt;`, and an `<expression`
+//    inside another attribute's value is text, not an element;
 //  * Maya ASCII scenes (.ma), read by MayaAscii.cpp; readFile dispatches;
 //  * Expression Editor text with named plugs: every assigned plug becomes an
 //    output (numbered by first assignment), every other plug an input
@@ -22,6 +25,7 @@
 #include "frontend/Frontend.h"
 #include "frontend/MayaAscii.h"
 #include "frontend/Parser.h"
+#include "frontend/XmlWalk.h"
 #include "rigc/PlugName.h"
 
 #include <tinyxml2.h>
@@ -142,154 +146,28 @@ void checkInternalForm(ast::Expression &e, DiagnosticEngine &diag, bool &ok) {
 }
 
 //===----------------------------------------------------------------------===//
-// Raw XML scanning: locating an element's attribute text in the file.
+// XML: tinyxml2 checks the document; the values and their positions come
+// from one walk of the raw text (frontend/XmlWalk.h).
 //===----------------------------------------------------------------------===//
 
-struct RawAttribute {
-  std::string name;
-  size_t valueBegin = 0; ///< offset of the first character inside the quotes
-  size_t valueEnd = 0;   ///< offset of the closing quote
+/// One attribute of an <expression> element: its decoded value, the file
+/// offset of each decoded byte (one more for the end), and its position.
+struct XmlValue {
+  std::string text;
+  std::vector<size_t> offsets;
+  SourceLoc loc; ///< the first byte inside the quotes
 };
 
-/// Offsets of every `<expression` start tag, in document order, skipping
-/// comments, CDATA, processing instructions and declarations. Valid only for
-/// a document tinyxml2 accepted (no raw '<' in text or attribute values).
-std::vector<size_t> findExpressionTags(const std::string &text) {
-  std::vector<size_t> tags;
-  size_t pos = 0;
-  auto skipTo = [&](const char *terminator) {
-    size_t end = text.find(terminator, pos);
-    pos = end == std::string::npos ? text.size() : end + std::strlen(terminator);
-  };
-  while ((pos = text.find('<', pos)) != std::string::npos) {
-    if (text.compare(pos, 4, "<!--") == 0) {
-      skipTo("-->");
-    } else if (text.compare(pos, 9, "<![CDATA[") == 0) {
-      skipTo("]]>");
-    } else if (text.compare(pos, 2, "<?") == 0) {
-      skipTo("?>");
-    } else if (text.compare(pos, 2, "<!") == 0) {
-      skipTo(">");
-    } else {
-      static const std::string kTag = "<expression";
-      size_t after = pos + kTag.size();
-      if (text.compare(pos, kTag.size(), kTag) == 0 &&
-          (after >= text.size() || std::isspace(static_cast<unsigned char>(text[after])) ||
-           text[after] == '/' || text[after] == '>'))
-        tags.push_back(pos);
-      ++pos;
-    }
+/// An element's attributes by name, in document order (so are its errors).
+struct XmlValues {
+  std::vector<std::pair<std::string, XmlValue>> list;
+  const XmlValue *find(std::string_view name) const {
+    for (const auto &[n, v] : list)
+      if (n == name)
+        return &v;
+    return nullptr;
   }
-  return tags;
-}
-
-/// The attributes of the start tag at `tag`. Returns false if the text does
-/// not look like a start tag (the caller then falls back to tinyxml2's values).
-bool scanAttributes(const std::string &text, size_t tag, std::vector<RawAttribute> &out) {
-  size_t pos = tag + 1;
-  while (pos < text.size() && !std::isspace(static_cast<unsigned char>(text[pos])) &&
-         text[pos] != '/' && text[pos] != '>')
-    ++pos;
-  for (;;) {
-    while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos])))
-      ++pos;
-    if (pos >= text.size())
-      return false;
-    if (text[pos] == '/' || text[pos] == '>')
-      return true;
-    RawAttribute attr;
-    size_t nameBegin = pos;
-    while (pos < text.size() && text[pos] != '=' &&
-           !std::isspace(static_cast<unsigned char>(text[pos])))
-      ++pos;
-    attr.name = text.substr(nameBegin, pos - nameBegin);
-    while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos])))
-      ++pos;
-    if (pos >= text.size() || text[pos] != '=')
-      return false;
-    ++pos;
-    while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos])))
-      ++pos;
-    if (pos >= text.size() || (text[pos] != '"' && text[pos] != '\''))
-      return false;
-    char quote = text[pos++];
-    attr.valueBegin = pos;
-    size_t end = text.find(quote, pos);
-    if (end == std::string::npos)
-      return false;
-    attr.valueEnd = end;
-    pos = end + 1;
-    out.push_back(std::move(attr));
-  }
-}
-
-void appendUtf8(std::string &out, unsigned long cp) {
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | ((cp >> 18) & 0x07));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
-}
-
-/// Decodes XML character references in raw[begin, end), recording for each
-/// decoded byte the file offset of the character or reference it came from.
-void decodeAttribute(const std::string &raw, size_t begin, size_t end, std::string &decoded,
-                     std::vector<size_t> &offsets) {
-  static const struct {
-    const char *name;
-    char ch;
-  } kNamed[] = {{"lt", '<'}, {"gt", '>'}, {"amp", '&'}, {"quot", '"'}, {"apos", '\''}};
-  decoded.reserve(decoded.size() + (end - begin));
-  offsets.reserve(offsets.size() + (end - begin) + 1);
-  size_t pos = begin;
-  while (pos < end) {
-    size_t start = pos;
-    if (raw[pos] == '&') {
-      size_t semi = raw.find(';', pos);
-      if (semi != std::string::npos && semi < end && semi - pos <= 10) {
-        std::string ref = raw.substr(pos + 1, semi - pos - 1);
-        bool known = false;
-        if (ref.size() > 1 && ref[0] == '#') {
-          bool hex = ref[1] == 'x' || ref[1] == 'X';
-          char *stop = nullptr;
-          std::string digits = ref.substr(hex ? 2 : 1);
-          unsigned long cp = std::strtoul(digits.c_str(), &stop, hex ? 16 : 10);
-          if (!digits.empty() && *stop == '\0' && cp <= 0x10FFFF) {
-            size_t before = decoded.size();
-            appendUtf8(decoded, cp);
-            offsets.insert(offsets.end(), decoded.size() - before, start);
-            known = true;
-          }
-        } else {
-          for (const auto &n : kNamed) {
-            if (ref == n.name) {
-              decoded += n.ch;
-              offsets.push_back(start);
-              known = true;
-            }
-          }
-        }
-        if (known) {
-          pos = semi + 1;
-          continue;
-        }
-      }
-    }
-    decoded += raw[pos];
-    offsets.push_back(pos++);
-  }
-  offsets.push_back(end);
-}
+};
 
 /// Parses `init`: space-separated numbers, one per output.
 bool parseInit(const char *text, SourceLoc loc, DiagnosticEngine &diag,
@@ -338,71 +216,98 @@ SourceLoc elementLoc(const SourceManager &sm, uint32_t fileId, int line) {
   return SourceLoc{fileId, static_cast<uint32_t>(line), static_cast<uint32_t>(column + 1)};
 }
 
+/// The state of one file's XML reading.
+struct XmlFile {
+  uint32_t fileId;
+  SourceManager &sm;
+  DiagnosticEngine &diag;
+  const std::string &normalized; ///< the text tinyxml2 read (lone CRs made LFs; same offsets)
+  std::string stem;
+  std::unordered_set<std::string> takenNames;
+};
 
-/// One <expression> element: its ixp parsed with locations in the XML file,
-/// its plug tables from i<n> / o<n>, its init values and its name.
-bool readXmlExpression(const tinyxml2::XMLElement *el, SourceLoc elLoc,
-                       const std::vector<RawAttribute> *rawAttrs, uint32_t fileId,
-                       const SourceManager &sm, DiagnosticEngine &diag, const std::string &stem,
-                       std::unordered_set<std::string> &takenNames,
-                       std::vector<ast::Expression> &out) {
-  const std::string &text = sm.text(fileId);
-  const char *ixp = el->Attribute("ixp");
-  if (!ixp) {
-    diag.error(elLoc, "<expression> element has no 'ixp' attribute (the expression text)",
-               static_cast<unsigned>(std::strlen("<expression")));
-    return false;
+/// Decodes every attribute of `raw` and checks each against tinyxml2's value
+/// for it: the walk and tinyxml2 read one element, or rigc has a bug.
+bool decodeAttributes(XmlFile &f, const tinyxml2::XMLElement *el, const XmlRawElement &raw,
+                      XmlValues &values) {
+  for (const XmlRawAttribute &a : raw.attributes) {
+    XmlValue v;
+    size_t errorAt = 0;
+    std::string message;
+    if (!decodeXmlAttribute(f.normalized, a.valueBegin, a.valueEnd, v.text, v.offsets, errorAt,
+                            message)) {
+      f.diag.error(f.sm.locForOffset(f.fileId, errorAt), message);
+      return false;
+    }
+    const char *expected = el->Attribute(std::string(a.name).c_str());
+    if (!expected || v.text != expected) {
+      f.diag.error(f.sm.locForOffset(f.fileId, a.valueBegin),
+                   "internal error: attribute '" + std::string(a.name) + "' decodes differently "
+                   "from tinyxml2's reading of it (please report this file)");
+      return false;
+    }
+    v.loc = f.sm.locForOffset(f.fileId, a.valueBegin);
+    values.list.emplace_back(std::string(a.name), std::move(v));
   }
-  ast::Expression e;
-  e.fileId = fileId;
-  e.loc = elLoc;
-  TextSource src;
-  src.fileId = fileId;
-  const RawAttribute *rawIxp = nullptr;
-  if (rawAttrs)
-    for (const RawAttribute &a : *rawAttrs)
-      if (a.name == "ixp")
-        rawIxp = &a;
-  if (rawIxp) {
-    decodeAttribute(text, rawIxp->valueBegin, rawIxp->valueEnd, e.text, src.rawOffsets);
-    e.loc = sm.locForOffset(fileId, rawIxp->valueBegin);
-  } else {
-    // The raw attribute could not be located: point every token at the element.
-    e.text = ixp;
-    size_t elementOffset = 0;
-    for (uint32_t line = 1; line < elLoc.line && elementOffset < text.size(); ++elementOffset)
-      if (text[elementOffset] == '\n')
-        ++line;
-    src.rawOffsets.assign(e.text.size() + 1, elementOffset + elLoc.column - 1);
-  }
-  src.text = e.text;
-  bool ok = parseStatements(src, sm, diag, e.body);
+  return true;
+}
 
-  // Plug tables from the i<n> / o<n> attributes.
-  std::vector<char> namedInputs, namedOutputs; // [index]: has an i<n> / o<n> attribute
-  auto named = [](const std::vector<char> &flags, unsigned index) {
-    return index < flags.size() && flags[index];
-  };
-  for (const tinyxml2::XMLAttribute *a = el->FirstAttribute(); a; a = a->Next()) {
+/// Checks the plug name of an i<n> / o<n> attribute where the file spells it,
+/// then returns its canonical name ("" after an error).
+std::string xmlPlug(XmlFile &f, std::string_view attribute, const XmlValue &v) {
+  size_t bad;
+  std::string message;
+  if (v.text.empty()) {
+    f.diag.error(v.loc, "attribute '" + std::string(attribute) + "' names no plug (an empty plug "
+                        "name); write Node.attribute");
+    return "";
+  }
+  std::string canonical = canonicalPlugName(v.text);
+  if (!checkPlugName(v.text, bad, message) || !checkPlugName(canonical, bad, message)) {
+    const size_t at = v.offsets[std::min(bad, v.offsets.size() - 1)];
+    f.diag.error(f.sm.locForOffset(f.fileId, at), message);
+    return "";
+  }
+  return canonical;
+}
+
+/// The plug tables from the i<n> / o<n> attributes; `named*[n]` says which
+/// indices have one.
+bool xmlPlugTables(XmlFile &f, const XmlValues &values,
+                   ast::Expression &e, std::vector<char> &namedInputs,
+                   std::vector<char> &namedOutputs) {
+  bool ok = true;
+  for (const auto &[name, v] : values.list) {
     char kind;
     unsigned index;
-    if (!plugAttribute(a->Name(), kind, index))
+    if (!plugAttribute(name.c_str(), kind, index))
       continue;
     if (index > kMaxPlugIndex) {
-      diag.error(elLoc, std::string("attribute '") + a->Name() + "' has an index larger than " +
-                            std::to_string(kMaxPlugIndex));
+      f.diag.error(v.loc, "attribute '" + name + "' has an index larger than " +
+                              std::to_string(kMaxPlugIndex));
       ok = false;
       continue;
     }
+    std::string plug = xmlPlug(f, name, v);
+    ok &= !plug.empty();
     std::vector<std::string> &table = kind == 'i' ? e.inputs : e.outputs;
     if (table.size() <= index)
       table.resize(index + 1);
-    table[index] = canonicalPlugName(a->Value());
+    table[index] = std::move(plug);
     std::vector<char> &flags = kind == 'i' ? namedInputs : namedOutputs;
     if (flags.size() <= index)
       flags.resize(index + 1, 0);
     flags[index] = 1;
   }
+  return ok;
+}
+
+/// `.I[n]` read or `.O[n]` assigned without an i<n> / o<n> attribute.
+void checkNamedPlugs(ast::Expression &e, const std::vector<char> &namedInputs,
+                     const std::vector<char> &namedOutputs, DiagnosticEngine &diag, bool &ok) {
+  auto named = [](const std::vector<char> &flags, unsigned index) {
+    return index < flags.size() && flags[index];
+  };
   for (ast::StmtPtr &s : e.body) {
     forEachExpr(*s, [&](Expr &ex) {
       if (ex.kind == Expr::Kind::Input && !named(namedInputs, ex.index)) {
@@ -423,24 +328,98 @@ bool readXmlExpression(const tinyxml2::XMLElement *el, SourceLoc elLoc,
       }
     });
   }
-  checkInternalForm(e, diag, ok);
+}
 
-  if (const char *init = el->Attribute("init")) {
-    std::vector<double> values;
-    if (!parseInit(init, elLoc, diag, values)) {
+/// One <expression> element: its ixp parsed with locations in the XML file,
+/// its plug tables from i<n> / o<n>, its init values and its name.
+bool readXmlExpression(XmlFile &f, const tinyxml2::XMLElement *el, const XmlRawElement &raw,
+                       std::vector<ast::Expression> &out) {
+  const SourceLoc elLoc = f.sm.locForOffset(f.fileId, raw.begin);
+  XmlValues values;
+  if (!decodeAttributes(f, el, raw, values))
+    return false;
+  const XmlValue *ixp = values.find("ixp");
+  if (!ixp) {
+    f.diag.error(elLoc, "<expression> element has no 'ixp' attribute (the expression text)",
+                 static_cast<unsigned>(std::strlen("<expression")));
+    return false;
+  }
+  ast::Expression e;
+  e.fileId = f.fileId;
+  e.loc = ixp->loc;
+  e.text = ixp->text;
+  TextSource src;
+  src.fileId = f.fileId;
+  src.text = e.text;
+  src.rawOffsets = ixp->offsets;
+  bool ok = parseStatements(src, f.sm, f.diag, e.body);
+  std::vector<char> namedInputs, namedOutputs;
+  ok &= xmlPlugTables(f, values, e, namedInputs, namedOutputs);
+  checkNamedPlugs(e, namedInputs, namedOutputs, f.diag, ok);
+  checkInternalForm(e, f.diag, ok);
+
+  if (const XmlValue *init = values.find("init")) {
+    std::vector<double> initValues;
+    if (!parseInit(init->text.c_str(), init->loc, f.diag, initValues)) {
       ok = false;
     } else {
-      if (values.size() > e.outputs.size())
-        diag.warning(elLoc, "'init' has " + std::to_string(values.size()) + " values but the "
-                            "expression has " + std::to_string(e.outputs.size()) +
-                            " output(s); the extra values are ignored");
-      values.resize(e.outputs.size(), 0.0);
-      e.init = std::move(values);
+      if (initValues.size() > e.outputs.size())
+        f.diag.warning(elLoc, "'init' has " + std::to_string(initValues.size()) + " values but the "
+                              "expression has " + std::to_string(e.outputs.size()) +
+                              " output(s); the extra values are ignored");
+      initValues.resize(e.outputs.size(), 0.0);
+      e.init = std::move(initValues);
     }
   }
-  const char *id = el->Attribute("id");
-  e.name = uniqueName(id && *id ? ir::sanitizeName(id) : defaultName(e, stem), takenNames);
+  const XmlValue *id = values.find("id");
+  e.name = uniqueName(id && !id->text.empty()
+                          ? ir::sanitizeName(id->text)
+                          : defaultName(e, f.stem),
+                      f.takenNames);
   out.push_back(std::move(e));
+  return ok;
+}
+
+/// tinyxml2's elements in pre-order, one for one with the walk's `raw`
+/// (same names, same attribute names): the <expression> ones are read.
+bool readXmlElements(XmlFile &f, const tinyxml2::XMLDocument &doc,
+                     const std::vector<XmlRawElement> &raw, std::vector<ast::Expression> &out,
+                     unsigned &found) {
+  bool ok = true;
+  size_t next = 0;
+  for (const tinyxml2::XMLElement *el = doc.RootElement(); el;) {
+    const XmlRawElement *r = next < raw.size() ? &raw[next] : nullptr;
+    bool same = r && r->name == el->Name();
+    const tinyxml2::XMLAttribute *a = el->FirstAttribute();
+    for (size_t k = 0; same && k < r->attributes.size(); ++k, a = a->Next())
+      same = a && r->attributes[k].name == a->Name();
+    if (!same || a) {
+      f.diag.error(elementLoc(f.sm, f.fileId, el->GetLineNum()),
+                   std::string("internal error: the XML reader's walk does not match tinyxml2's "
+                               "element '") + el->Name() + "' (please report this file)");
+      return false;
+    }
+    ++next;
+    if (std::string_view(el->Name()) == "expression") {
+      ++found;
+      ok &= readXmlExpression(f, el, *r, out);
+    }
+    // Next element in document order, without recursion.
+    if (const tinyxml2::XMLElement *child = el->FirstChildElement()) {
+      el = child;
+      continue;
+    }
+    while (el && !el->NextSiblingElement())
+      el = el->Parent() ? el->Parent()->ToElement() : nullptr;
+    if (el)
+      el = el->NextSiblingElement();
+  }
+  if (next != raw.size()) {
+    f.diag.error(f.sm.locForOffset(f.fileId, raw[next].begin),
+                 "internal error: the XML reader's walk found an element tinyxml2 did not "
+                 "(please report this file)");
+    return false;
+  }
   return ok;
 }
 
@@ -461,9 +440,16 @@ bool parseInternal(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
 
 bool readXmlBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
                    std::vector<ast::Expression> &out, bool allowEmpty) {
-  const std::string &text = sm.text(fileId);
+  // tinyxml2 reads a copy whose lone CRs are LFs: the same offsets, and line
+  // numbers that count lines as the SourceManager does.
+  const std::string normalized = withLoneCrAsLf(sm.text(fileId));
+  // The walk first: it names what tinyxml2 would drop (a NUL byte and what
+  // follows it, content after the root element) or misreport.
+  std::vector<XmlRawElement> raw;
+  if (!walkXml(fileId, sm, diag, raw))
+    return false;
   tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
-  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+  if (doc.Parse(normalized.data(), normalized.size()) != tinyxml2::XML_SUCCESS) {
     int line = std::max(1, doc.ErrorLineNum());
     std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
     // tinyxml2 prefixes "Error=NAME ErrorID=N (0xN) Line number=L: "; keep the rest.
@@ -473,45 +459,10 @@ bool readXmlBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
                std::string("malformed XML: ") + doc.ErrorName() + (what.empty() ? "" : " (" + what + ")"));
     return false;
   }
-  std::vector<size_t> rawTags = findExpressionTags(text);
-  size_t nextRawTag = 0;
-  std::unordered_set<std::string> takenNames;
-  std::string stem = fileStem(sm.name(fileId));
-  bool ok = true;
+  XmlFile f{fileId, sm, diag, normalized, fileStem(sm.name(fileId)), {}};
   unsigned found = 0;
-
-  // Pre-order walk of every element, without recursion.
-  const tinyxml2::XMLElement *el = doc.RootElement();
-  while (el) {
-    if (std::string_view(el->Name()) == "expression") {
-      ++found;
-      SourceLoc elLoc = elementLoc(sm, fileId, el->GetLineNum());
-      // The matching raw start tag: the next one on the element's line.
-      std::vector<RawAttribute> rawAttrs;
-      bool haveRaw = false;
-      while (nextRawTag < rawTags.size() &&
-             sm.locForOffset(fileId, rawTags[nextRawTag]).line < static_cast<uint32_t>(el->GetLineNum()))
-        ++nextRawTag;
-      if (nextRawTag < rawTags.size() &&
-          sm.locForOffset(fileId, rawTags[nextRawTag]).line == static_cast<uint32_t>(el->GetLineNum())) {
-        elLoc = sm.locForOffset(fileId, rawTags[nextRawTag]);
-        haveRaw = scanAttributes(text, rawTags[nextRawTag], rawAttrs);
-        ++nextRawTag;
-      }
-      ok &= readXmlExpression(el, elLoc, haveRaw ? &rawAttrs : nullptr, fileId, sm, diag,
-                              stem, takenNames, out);
-    }
-    // Next element in document order.
-    if (const tinyxml2::XMLElement *child = el->FirstChildElement()) {
-      el = child;
-      continue;
-    }
-    while (el && !el->NextSiblingElement())
-      el = el->Parent() ? el->Parent()->ToElement() : nullptr;
-    if (el)
-      el = el->NextSiblingElement();
-  }
-  if (found == 0 && !allowEmpty) {
+  bool ok = readXmlElements(f, doc, raw, out, found);
+  if (found == 0 && ok && !allowEmpty) {
     diag.errorInFile(sm.name(fileId), "no <expression> elements found (--allow-empty accepts a "
                                       "file without one)");
     return false;

@@ -1,8 +1,9 @@
 //===- fuzz_xml.cpp - libFuzzer target: the XML <expression> export ----------===//
 //
-// frontend::readXmlBuffer (tinyxml2, attribute decoding with entity-aware
-// locations, the ixp parser) on arbitrary bytes, then lowering of every
-// expression read. A lowered function must pass the IR verifier.
+// frontend::readXmlBuffer (tinyxml2, the raw walk and attribute decoding with
+// entity-aware locations, the ixp parser) on arbitrary bytes, then lowering of
+// every expression read. The walk must agree with tinyxml2 on every document
+// (no "internal error"), and a lowered function must pass the IR verifier.
 //
 //===----------------------------------------------------------------------===//
 #include "frontend/Frontend.h"
@@ -14,7 +15,10 @@ using namespace rigc;
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   fuzz::FuzzSource src(data, size, "fuzz.xml");
   std::vector<ast::Expression> exprs;
-  if (!frontend::readXmlBuffer(src.fileId, src.sm, src.diag, exprs))
+  const bool read = frontend::readXmlBuffer(src.fileId, src.sm, src.diag, exprs);
+  FUZZ_CHECK(src.rendered.str().find("internal error") == std::string::npos, "%s",
+             src.rendered.str().c_str());
+  if (!read)
     return 0;
   for (const ast::Expression &e : exprs) {
     ir::Function f;

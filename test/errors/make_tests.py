@@ -140,8 +140,20 @@ read-assigned-plug, division-by-zero, int-division-warning), with location and c
 
 readers = [
     Case('no-ixp', 'xml', '<rig>\n  <expression id="e" o0="A.tx"/>\n</rig>\n', 2, '<expression', "<expression> element has no 'ixp' attribute (the expression text)"),
-    Case('bad-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="0 abc"/>\n</rig>\n', 2, '<expression', "invalid number 'abc' in the 'init' attribute", length=1),
-    Case('plug-index-too-large', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" i5000="B.ty"/>\n</rig>\n', 2, '<expression', "attribute 'i5000' has an index larger than 4095", length=1),
+    Case('bad-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="0 abc"/>\n</rig>\n', 2, '0 abc', "invalid number 'abc' in the 'init' attribute", length=1),
+    Case('plug-index-too-large', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" i5000="B.ty"/>\n</rig>\n', 2, 'B.ty', "attribute 'i5000' has an index larger than 4095", length=1),
+    # Plug names are checked where they enter (rigc/PlugName.h), at the byte; i0="" is no plug.
+    Case('empty-plug', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = .I[0];" i0="" o0="A.tx"/>\n</rig>\n', 2, '" o0', "attribute 'i0' names no plug (an empty plug name); write Node.attribute", length=1),
+    Case('bad-plug-byte', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = .I[0];" i0="B.t-y" o0="A.tx"/>\n</rig>\n', 2, '-y', "plug name 'B.t-y' has byte 0x2D ('-') at offset 3; plug names are ASCII letters, digits and _ : | . [ ]", length=1),
+    Case('bad-plug-byte-reference', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = .I[0];" i0="B&#233;.ty" o0="A.tx"/>\n</rig>\n', 2, '&#233;', "plug name 'B\\xC3\\xA9.ty' has byte 0xC3 at offset 1; plug names are ASCII letters, digits and _ : | . [ ]", length=1),
+    Case('long-plug', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="' + 'N' * 1030 + '.tx"/>\n</rig>\n', 2, 'N', "plug name '" + 'N' * 77 + "...' is 1033 bytes long; at most 1024 fit", nth=1024),
+    # Values come from one reading of the file, with XML's rules for '&'.
+    Case('bare-ampersand', 'xml', X('.O[0] = .I[0] > 0 && .I[0] < 1;'), 2, '&&', "'&' in an XML attribute must start a reference (&amp; &lt; &gt; &quot; &apos; &#N; &#xN;): write '&' as '&amp;' ('&&' as '&amp;&amp;')", length=1),
+    Case('reference-to-nul', 'xml', X('.O[0] = 1;&#0;'), 2, '&#0;', "character reference '&#0;' is not a character (XML allows 1 to 0x10FFFF)", length=1),
+    # Content tinyxml2 would drop, and a DTD rigc does not read.
+    Case('element-after-root', 'xml', '<rig>\n  <expression ixp=".O[0] = 1;" o0="A.tx"/>\n</rig>\n<expression ixp=".O[0] = 2;" o0="B.tx"/>\n', 4, '<expression', "an element after the root element 'rig' ended: an XML document ends with its root element (remove it, or move it inside)", length=1),
+    Case('text-after-root', 'xml', '<rig>\n  <expression ixp=".O[0] = 1;" o0="A.tx"/>\n</rig> trailing words\n', 3, 'trailing', "text after the root element 'rig' ended: an XML document ends with its root element (remove it, or move it inside)", length=1),
+    Case('doctype-subset', 'xml', '<!DOCTYPE rig [ <!ENTITY d "2"> ]>\n<rig>\n  <expression ixp=".O[0] = 1;" o0="A.tx"/>\n</rig>\n', 1, '[', "a DOCTYPE with an internal subset ('[...]') is not supported: rigc reads no DTD, so its entities would be left unexpanded", length=1),
     Case('extra-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="1 2"/>\n</rig>\n', 2, '<expression', "'init' has 2 values but the expression has 1 output(s); the extra values are ignored", length=1, severity='warning'),
     Case('named-plug-in-ixp', 'xml', X('.O[0] = B.ty;'), 2, 'B.ty', "named plug 'B.ty' in internal expression text: internal text reads inputs as .I[n]"),
     Case('named-output-in-ixp', 'xml', X('A.tx = 1;'), 2, 'A.tx', "named plug 'A.tx' in internal expression text: internal text writes outputs as .O[n]"),
