@@ -423,6 +423,20 @@ bool readXmlElements(XmlFile &f, const tinyxml2::XMLDocument &doc,
   return ok;
 }
 
+/// Checks a plug name of Expression Editor text (one token, so one line):
+/// the lexer admits only plug-name bytes, so what can fail is the length, of
+/// the name as written or of its canonical (long) spelling.
+bool checkTextPlug(const std::string &written, const std::string &canonical, SourceLoc loc,
+                   DiagnosticEngine &diag) {
+  size_t bad;
+  std::string message;
+  if (checkPlugName(written, bad, message) && checkPlugName(canonical, bad, message))
+    return true;
+  loc.column += static_cast<uint32_t>(std::min(bad, written.size()));
+  diag.error(loc, message);
+  return false;
+}
+
 } // namespace
 
 bool parseInternal(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
@@ -498,6 +512,7 @@ bool readExprBuffer(uint32_t fileId, const std::string &name, SourceManager &sm,
         return;
       // One attribute, one plug: `A.tx` and `A.translateX` are both `A.translateX`.
       std::string plug = canonicalPlugName(st.targetName);
+      ok &= checkTextPlug(st.targetName, plug, st.targetLoc, diag);
       auto [it, inserted] = outputIndex.emplace(plug, e.outputs.size());
       if (inserted)
         e.outputs.push_back(plug);
@@ -528,8 +543,10 @@ bool readExprBuffer(uint32_t fileId, const std::string &name, SourceManager &sm,
         return;
       }
       auto [it, inserted] = inputIndex.emplace(plug, e.inputs.size());
-      if (inserted)
+      if (inserted) {
+        ok &= ex.isTimeKeyword || checkTextPlug(ex.name, plug, ex.loc, diag);
         e.inputs.push_back(plug);
+      }
       ex.kind = Expr::Kind::Input;
       ex.index = it->second;
     });

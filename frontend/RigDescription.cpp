@@ -8,6 +8,8 @@
 //===----------------------------------------------------------------------===//
 #include "frontend/RigDescription.h"
 
+#include "rigc/PlugName.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -235,10 +237,22 @@ bool readJoint(const JsonFile &f, const json &v, const JsonPath &path, RigJoint 
     return false;
   }
   joint.name = v["name"].get<std::string>();
+  size_t bad;
+  std::string why;
   if (joint.name.find_first_of(". \t[]") != std::string::npos) {
-    f.error(join(path, "name"), "joint name '" + joint.name +
+    f.error(join(path, "name"), "joint name '" + escapePlugNameForMessage(joint.name) +
                                     "' cannot contain '.', '[', ']' or spaces (plugs are "
                                     "'<joint>.<channel>')");
+    ok = false;
+  } else if (!checkPlugName(joint.name, bad, why)) {
+    // The joint's channels are plugs: its name holds only what a plug name may.
+    f.error(join(path, "name"), "joint name: " + why);
+    ok = false;
+  } else if (!checkPlugName(joint.name + ".translateX", bad, why)) {
+    f.error(join(path, "name"), "joint name '" + escapePlugNameForMessage(joint.name) + "' is " +
+                                    std::to_string(joint.name.size()) + " bytes long: its " +
+                                    "channel plugs ('<joint>.translateX') must fit in " +
+                                    std::to_string(kMaxPlugNameLength) + " bytes");
     ok = false;
   }
   if (!v.contains("parent")) {
@@ -372,10 +386,10 @@ bool readRigDescription(const std::string &path, SourceManager &sm, DiagnosticEn
       }
       std::string name = animated[i].get<std::string>();
       if (ok && !index.count(name)) {
-        f.error(p, "animated joint '" + name + "' is not in \"joints\"");
+        f.error(p, "animated joint '" + escapePlugNameForMessage(name) + "' is not in \"joints\"");
         ok = false;
       } else if (!seen.insert(name).second) {
-        f.error(p, "animated joint '" + name + "' is listed twice");
+        f.error(p, "animated joint '" + escapePlugNameForMessage(name) + "' is listed twice");
         ok = false;
       }
       out.animated.push_back(name);

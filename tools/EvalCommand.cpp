@@ -13,6 +13,7 @@
 #include "tools/Commands.h"
 
 #include "backend/RigFile.h"
+#include "rigc/Program.h"
 #include "ir/Rig.h"
 #include "tools/EngineRunner.h"
 #include "tools/PassOptions.h"
@@ -36,6 +37,27 @@ struct EvalOptions {
   PassFlags passes;
   ReaderFlags reader;
 };
+/// warnUnusedInputs for a compiled rig: its plugs by name, or, in a file
+/// without names, the given keys whose hash is one of its plugs'.
+void warnUnusedRigbInputs(const std::vector<uint8_t> &rigb,
+                          const std::map<std::string, SourceLoc> &inputLocs, DiagnosticEngine &diag) {
+  Program program;
+  if (inputLocs.empty() || !Program::load(rigb, program).ok())
+    return; // evaluateRigWithVm reports a file it refuses
+  std::vector<std::string> read, written;
+  for (uint32_t plug = 0; plug < program.plugCount(); ++plug) {
+    std::vector<std::string> &side = program.isOutput(plug) ? written : read;
+    if (program.hasPlugNames()) {
+      side.emplace_back(program.plugName(plug));
+      continue;
+    }
+    for (const auto &[name, loc] : inputLocs)
+      if (format::fnv1a32(name) == program.plugHash(plug))
+        side.push_back(name);
+  }
+  warnUnusedInputs(inputLocs, read, written, diag);
+}
+
 } // namespace
 
 static int runEval(EvalOptions o) {
@@ -44,7 +66,8 @@ static int runEval(EvalOptions o) {
   SourceManager sm;
   DiagnosticEngine diag(sm, std::cerr);
   std::map<std::string, float> inputs, outputs;
-  if (!o.values.empty() && !readInputValues(o.values, sm, diag, inputs))
+  std::map<std::string, SourceLoc> inputLocs;
+  if (!o.values.empty() && !readInputValues(o.values, sm, diag, inputs, &inputLocs))
     return 1;
 
   // A compiled rig: one .rigb file, evaluated by a VM (unless -x says what the file is).
@@ -59,6 +82,7 @@ static int runEval(EvalOptions o) {
                                       "vm-iterative, not '" + engine + "'");
         return 1;
       }
+      warnUnusedRigbInputs(bytes, inputLocs, diag);
       if (!evaluateRigWithVm(bytes, engine == "vm-recursive", inputs, outputs, diag))
         return 1;
       return writeOutput(o.output, formatOutputValues(outputs), diag) ? 0 : 1;
@@ -68,6 +92,13 @@ static int runEval(EvalOptions o) {
   ir::Module module;
   if (!loadExpressionFiles(o.inputs, sm, diag, module, o.reader.options))
     return 1;
+  {
+    std::vector<std::string> written;
+    for (const ir::Function &f : module.functions)
+      for (const ir::OutputDecl &out : f.outputs)
+        written.push_back(out.plug);
+    warnUnusedInputs(inputLocs, ir::externalInputs(module), written, diag);
+  }
   if (!runPasses(module, o.passes, diag, std::cerr))
     return 1;
   std::string engine = o.engine.empty() ? "interp" : o.engine;

@@ -78,8 +78,86 @@ bool writeOutput(const std::string &path, const std::string &data, DiagnosticEng
   return true;
 }
 
+namespace {
+
+/// Where each member of a JSON object (text nlohmann already accepted) is:
+/// one linear pass, since nlohmann keeps no positions and keeps only the
+/// last of two equal keys.
+struct JsonMember {
+  size_t keyBegin, keyEnd, valueBegin, valueEnd;
+};
+
+size_t skipJsonSpace(const std::string &t, size_t p) {
+  while (p < t.size() && (t[p] == ' ' || t[p] == '\t' || t[p] == '\n' || t[p] == '\r'))
+    ++p;
+  return p;
+}
+
+size_t skipJsonString(const std::string &t, size_t p) { // p at '"'; returns past the closing quote
+  for (++p; p < t.size(); ++p) {
+    if (t[p] == '\\')
+      ++p;
+    else if (t[p] == '"')
+      return p + 1;
+  }
+  return p;
+}
+
+size_t skipJsonValue(const std::string &t, size_t p) {
+  if (p < t.size() && t[p] == '"')
+    return skipJsonString(t, p);
+  int depth = 0;
+  while (p < t.size()) {
+    const char c = t[p];
+    if (c == '"') {
+      p = skipJsonString(t, p);
+      continue;
+    }
+    if (c == '{' || c == '[') {
+      ++depth;
+    } else if (c == '}' || c == ']') {
+      if (depth == 0)
+        return p;
+      if (--depth == 0)
+        return p + 1;
+    } else if (depth == 0 && (c == ',' || c == ' ' || c == '\t' || c == '\n' || c == '\r')) {
+      return p;
+    }
+    ++p;
+  }
+  return p;
+}
+
+std::vector<JsonMember> objectMembers(const std::string &t) {
+  std::vector<JsonMember> members;
+  size_t p = skipJsonSpace(t, 0);
+  if (p >= t.size() || t[p] != '{')
+    return members;
+  p = skipJsonSpace(t, p + 1);
+  while (p < t.size() && t[p] == '"') {
+    JsonMember m;
+    m.keyBegin = p;
+    m.keyEnd = p = skipJsonString(t, p);
+    p = skipJsonSpace(t, skipJsonSpace(t, p) + 1); // past ':'
+    m.valueBegin = p;
+    m.valueEnd = p = skipJsonValue(t, p);
+    members.push_back(m);
+    p = skipJsonSpace(t, p);
+    if (p < t.size() && t[p] == ',')
+      p = skipJsonSpace(t, p + 1);
+  }
+  return members;
+}
+
+/// The largest double that rounds to a finite float32: FLT_MAX plus half an
+/// ulp (so the 3.4028235e38 rigc prints for FLT_MAX reads back).
+constexpr double kFloat32Limit = 3.4028235677973366e38;
+
+} // namespace
+
 bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
-                     std::map<std::string, float> &values) {
+                     std::map<std::string, float> &values,
+                     std::map<std::string, SourceLoc> *keyLocs) {
   std::string error;
   uint32_t id = sm.addFile(path, error);
   if (id == 0) {
@@ -116,20 +194,75 @@ bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngin
     return false;
   }
   bool ok = true;
-  for (auto it = doc.begin(); it != doc.end(); ++it) {
-    if (!it.value().is_number()) {
-      // nlohmann keeps no positions; find the key's first occurrence instead.
-      size_t at = text.find("\"" + it.key() + "\"");
-      SourceLoc loc = at == std::string::npos ? SourceLoc{id, 0, 0} : sm.locForOffset(id, at);
-      diag.error(loc, "value of '" + it.key() + "' must be a number, not " +
-                          std::string(it.value().type_name()),
-                 static_cast<unsigned>(it.key().size() + 2));
+  std::map<std::string, std::pair<std::string, SourceLoc>> seen; // canonical -> (as written, where)
+  for (const JsonMember &m : objectMembers(text)) {
+    const std::string key =
+        nlohmann::json::parse(text.substr(m.keyBegin, m.keyEnd - m.keyBegin)).get<std::string>();
+    const nlohmann::json value =
+        nlohmann::json::parse(text.substr(m.valueBegin, m.valueEnd - m.valueBegin));
+    const SourceLoc keyLoc = sm.locForOffset(id, m.keyBegin);
+    const unsigned keyLength = static_cast<unsigned>(m.keyEnd - m.keyBegin);
+    const std::string plug = canonicalPlugName(key);
+    if (auto [first, fresh] = seen.emplace(plug, std::make_pair(key, keyLoc)); !fresh) {
+      const auto &[written, at] = first->second;
+      diag.error(keyLoc, "'" + key + "' is given twice: " +
+                             (written == key ? std::string("also")
+                                             : "'" + written + "' is the same plug,") +
+                             " at line " + std::to_string(at.line) + ", column " +
+                             std::to_string(at.column),
+                 keyLength);
       ok = false;
       continue;
     }
-    values[canonicalPlugName(it.key())] = it.value().get<float>();
+    if (!value.is_number()) {
+      diag.error(keyLoc, "value of '" + key + "' must be a number, not " +
+                             std::string(value.type_name()),
+                 keyLength);
+      ok = false;
+      continue;
+    }
+    const double v = value.get<double>();
+    if (std::fabs(v) >= kFloat32Limit) {
+      diag.error(sm.locForOffset(id, m.valueBegin),
+                 "value " + text.substr(m.valueBegin, m.valueEnd - m.valueBegin) + " of '" + key +
+                     "' does not fit in the float32 a plug holds (at most 3.4028235e38)",
+                 static_cast<unsigned>(m.valueEnd - m.valueBegin));
+      ok = false;
+      continue;
+    }
+    values[plug] = static_cast<float>(v);
+    if (keyLocs)
+      (*keyLocs)[plug] = keyLoc;
   }
   return ok;
+}
+
+void warnUnusedInputs(const std::map<std::string, SourceLoc> &keyLocs,
+                      const std::vector<std::string> &rigInputs,
+                      const std::vector<std::string> &rigOutputs, DiagnosticEngine &diag) {
+  std::set<std::string_view> inputs(rigInputs.begin(), rigInputs.end());
+  std::set<std::string_view> outputs(rigOutputs.begin(), rigOutputs.end());
+  for (const auto &[plug, loc] : keyLocs) {
+    if (inputs.count(plug))
+      continue;
+    std::string message;
+    if (outputs.count(plug)) {
+      message = "'" + plug + "' is written by the rig, not read from outside: its value is ignored";
+    } else {
+      message = "'" + plug + "' is not an input of the rig: its value is ignored";
+      std::string_view best;
+      unsigned bestDistance = ~0u;
+      for (std::string_view candidate : inputs) {
+        if (unsigned d = editDistance(plug, candidate); d < bestDistance) {
+          bestDistance = d;
+          best = candidate;
+        }
+      }
+      if (!best.empty() && bestDistance <= 2 && 2 * bestDistance <= plug.size())
+        message += "; did you mean '" + std::string(best) + "'?";
+    }
+    diag.warning(loc, message);
+  }
 }
 
 std::string formatOutputValues(const std::map<std::string, float> &values) {

@@ -28,10 +28,21 @@ bool loadExpressionFiles(const std::vector<std::string> &paths, SourceManager &s
 /// failed run never leaves a partial file. "-" or "" means stdout.
 bool writeOutput(const std::string &path, const std::string &data, DiagnosticEngine &diag);
 
-/// Reads a JSON object of plug name -> number. Syntax errors and non-numeric
-/// values are reported at their line:col in the file.
+/// Reads a JSON object of plug name -> number into `values`, keyed by the
+/// plugs' canonical names (either spelling is accepted). Errors, at their
+/// line:col in the file: bad JSON, a value that is not a number or does not
+/// fit in a float32 (1e300), and a plug given twice (in one spelling or two).
+/// `keyLocs`, when given, gets where each plug's key is.
 bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
-                     std::map<std::string, float> &values);
+                     std::map<std::string, float> &values,
+                     std::map<std::string, SourceLoc> *keyLocs = nullptr);
+
+/// Warns, at its key, about each value given for a plug that is not one of
+/// `rigInputs` (those the rig reads from outside): an output, or a name the
+/// rig does not have (with "did you mean" a close input).
+void warnUnusedInputs(const std::map<std::string, SourceLoc> &keyLocs,
+                      const std::vector<std::string> &rigInputs,
+                      const std::vector<std::string> &rigOutputs, DiagnosticEngine &diag);
 
 /// Formats plug -> value as a JSON object with sorted keys, one per line; the
 /// numbers are the shortest spellings that read back as the same float32.

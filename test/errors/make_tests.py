@@ -159,6 +159,8 @@ readers = [
     Case('named-output-in-ixp', 'xml', X('A.tx = 1;'), 2, 'A.tx', "named plug 'A.tx' in internal expression text: internal text writes outputs as .O[n]"),
     Case('internal-ref-in-expr', 'expr', 'A.tx = .I[0];\n', 1, '.I[0]', "internal reference '.I[0]' in Expression Editor text; write the plug name (Node.attribute)"),
     Case('internal-out-in-expr', 'expr', '.O[0] = 1;\n', 1, '.O[0]', "internal reference '.O[0]' in Expression Editor text; write the plug name (Node.attribute)"),
+    # A plug name over 1024 bytes in Expression Editor text, at its 1025th byte.
+    Case('long-plug-expr', 'expr', 'A.tx = ' + 'N' * 1030 + '.ty;\n', 1, 'N', "plug name '" + 'N' * 77 + "...' is 1033 bytes long; at most 1024 fit", nth=1024),
 ]
 write('readers.test', '''
 Diagnostics of frontend/Readers.cpp (XML export and Expression Editor text) not already tested
