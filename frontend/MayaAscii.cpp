@@ -187,17 +187,6 @@ bool readStringValue(const std::vector<Word> &words, size_t i, Word &out) {
   return !first;
 }
 
-/// Splits "node.attr" at the first '.' after the node name (node names may
-/// hold '|' and ':' but not '.').
-bool splitPlug(std::string_view plug, std::string_view &node, std::string_view &attr) {
-  size_t dot = plug.find('.');
-  if (dot == std::string_view::npos)
-    return false;
-  node = plug.substr(0, dot);
-  attr = plug.substr(dot + 1);
-  return true;
-}
-
 /// `in[3]` / `input[3]` -> 3 when the attribute is `base` (short or long).
 bool indexedAttr(std::string_view attr, std::string_view shortName, std::string_view longName,
                  unsigned &index) {
@@ -875,6 +864,56 @@ void rewriteStatement(ast::StmtPtr &s, Rewrite &rw) {
 
 } // namespace
 
+namespace {
+
+/// The highest `.O[n]` the text assigns, plus one (0 when none).
+size_t assignedOutputs(const std::vector<ast::StmtPtr> &body) {
+  size_t count = 0;
+  std::function<void(const ast::StmtPtr &)> scan = [&](const ast::StmtPtr &s) {
+    if (!s)
+      return;
+    if (s->kind == ast::Stmt::Kind::Assign && s->target == ast::Stmt::Target::Output)
+      count = std::max<size_t>(count, s->outputIndex + 1);
+    scan(s->then);
+    scan(s->otherwise);
+    for (const ast::StmtPtr &b : s->body)
+      scan(b);
+  };
+  for (const ast::StmtPtr &s : body)
+    scan(s);
+  return count;
+}
+
+/// The output table: each output's plug (the node's own `node.output[k]`
+/// when it drives no plug, its name checked where createNode gives it), and
+/// a warning for each destination beyond the first.
+bool collectOutputs(MayaExpressionNode &node, uint32_t fileId, const SourceManager &sm,
+                    DiagnosticEngine &diag, ast::Expression &e) {
+  for (size_t k = 0; k < node.outputs.size(); ++k) {
+    MayaExpressionNode::Output &o = node.outputs[k];
+    if (o.plug.empty())
+      o.plug = node.name + ".output[" + std::to_string(k) + "]";
+    size_t bad;
+    std::string message;
+    if (o.plug.compare(0, node.name.size() + 1, node.name + ".") == 0 &&
+        !checkPlugName(o.plug, bad, message)) {
+      const size_t at =
+          bad < node.name.size() ? stringByteOffset(sm.text(fileId), node.nameAt, bad) : node.nameAt;
+      diag.error(sm.locForOffset(fileId, at), message);
+      return false;
+    }
+    for (const std::string &extra : o.extraPlugs)
+      diag.warning(node.loc, "expression '" + node.name + "': .O[" + std::to_string(k) +
+                                 "] also drives '" + extra +
+                                 "'; only its first destination '" + o.plug + "' is compiled");
+    e.outputs.push_back(o.plug);
+    e.init.push_back(0.0);
+  }
+  return true;
+}
+
+} // namespace
+
 bool expressionFromNode(MayaExpressionNode node, uint32_t fileId, SourceManager &sm,
                         DiagnosticEngine &diag, ast::Expression &e) {
   e.name = node.name;
@@ -885,51 +924,12 @@ bool expressionFromNode(MayaExpressionNode node, uint32_t fileId, SourceManager 
   src.fileId = fileId;
   src.text = node.ixp;
   src.rawOffsets = node.ixpOffsets;
-  if (!parseStatements(src, sm, diag, e.body)) {
+  if (!parseStatements(src, sm, diag, e.body))
     return false;
-  }
-  unsigned maxOut = 0;
-  bool anyOut = false;
-  std::function<void(const ast::StmtPtr &)> scanOutputs = [&](const ast::StmtPtr &s) {
-    if (!s)
-      return;
-    if (s->kind == ast::Stmt::Kind::Assign && s->target == ast::Stmt::Target::Output) {
-      maxOut = std::max(maxOut, s->outputIndex);
-      anyOut = true;
-    }
-    scanOutputs(s->then);
-    scanOutputs(s->otherwise);
-    for (const ast::StmtPtr &b : s->body)
-      scanOutputs(b);
-  };
-  for (const ast::StmtPtr &s : e.body)
-    scanOutputs(s);
-  size_t numOutputs = anyOut ? maxOut + 1 : 0;
-  if (node.outputs.size() < numOutputs)
-    node.outputs.resize(numOutputs);
-  for (size_t k = 0; k < node.outputs.size(); ++k) {
-    MayaExpressionNode::Output &o = node.outputs[k];
-    if (o.plug.empty())
-      o.plug = node.name + ".output[" + std::to_string(k) + "]";
-    if (o.plug.compare(0, node.name.size() + 1, node.name + ".") == 0) {
-      // The node's own plug: its name is checked where createNode gives it.
-      size_t bad;
-      std::string message;
-      if (!checkPlugName(o.plug, bad, message)) {
-        const size_t at = bad < node.name.size()
-                              ? stringByteOffset(sm.text(fileId), node.nameAt, bad)
-                              : node.nameAt;
-        diag.error(sm.locForOffset(fileId, at), message);
-        return false;
-      }
-    }
-    for (const std::string &extra : o.extraPlugs)
-      diag.warning(node.loc, "expression '" + node.name + "': .O[" + std::to_string(k) +
-                                 "] also drives '" + extra +
-                                 "'; only its first destination '" + o.plug + "' is compiled");
-    e.outputs.push_back(o.plug);
-    e.init.push_back(0.0);
-  }
+  if (node.outputs.size() < assignedOutputs(e.body))
+    node.outputs.resize(assignedOutputs(e.body));
+  if (!collectOutputs(node, fileId, sm, diag, e))
+    return false;
   // Only connected inputs stay inputs; they are renumbered densely so that
   // the compiled rig asks for no value it does not read.
   std::vector<unsigned> newIndex(node.inputs.size(), 0);
@@ -942,10 +942,7 @@ bool expressionFromNode(MayaExpressionNode node, uint32_t fileId, SourceManager 
   Rewrite rw{node, e.inputs, newIndex, diag};
   for (ast::StmtPtr &s : e.body)
     rewriteStatement(s, rw);
-  if (!rw.ok) {
-    return false;
-  }
-  return true;
+  return rw.ok;
 }
 
 bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,

@@ -153,19 +153,10 @@ std::vector<JsonMember> objectMembers(const std::string &t) {
 /// ulp (so the 3.4028235e38 rigc prints for FLT_MAX reads back).
 constexpr double kFloat32Limit = 3.4028235677973366e38;
 
-} // namespace
-
-bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
-                     std::map<std::string, float> &values,
-                     std::map<std::string, SourceLoc> *keyLocs) {
-  std::string error;
-  uint32_t id = sm.addFile(path, error);
-  if (id == 0) {
-    diag.errorInFile(path, error);
-    return false;
-  }
+/// nlohmann's parse of a whole --inputs file, its syntax errors located.
+bool parseInputsDocument(uint32_t id, const SourceManager &sm, DiagnosticEngine &diag,
+                         nlohmann::json &doc) {
   const std::string &text = sm.text(id);
-  nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error &e) {
@@ -193,6 +184,24 @@ bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngin
                "expected a JSON object mapping plug names to numbers");
     return false;
   }
+  return true;
+}
+
+} // namespace
+
+bool readInputValues(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
+                     std::map<std::string, float> &values,
+                     std::map<std::string, SourceLoc> *keyLocs) {
+  std::string error;
+  uint32_t id = sm.addFile(path, error);
+  if (id == 0) {
+    diag.errorInFile(path, error);
+    return false;
+  }
+  const std::string &text = sm.text(id);
+  nlohmann::json doc;
+  if (!parseInputsDocument(id, sm, diag, doc))
+    return false;
   bool ok = true;
   std::map<std::string, std::pair<std::string, SourceLoc>> seen; // canonical -> (as written, where)
   for (const JsonMember &m : objectMembers(text)) {
