@@ -12,6 +12,7 @@
 //===----------------------------------------------------------------------===//
 #include "frontend/XmlWalk.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 
@@ -110,14 +111,15 @@ private:
   /// `<!DOCTYPE ...>` and other `<!` declarations: to the first '>', as tinyxml2.
   bool declaration() {
     const size_t begin = pos_;
-    const size_t end = t_.find('>', pos_);
-    const size_t subset = t_.find('[', pos_);
+    const size_t end = std::min(t_.find('>', pos_), t_.size());
+    // Only up to the '>': searching the whole rest would make many <!...> quadratic.
+    const size_t subset = t_.substr(0, end).find('[', pos_);
     if (depth_ == 0 && rootClosed_)
       return outside(begin, "a declaration");
-    if (subset != std::string_view::npos && subset < end)
+    if (subset != std::string_view::npos)
       return fail(subset, "a DOCTYPE with an internal subset ('[...]') is not supported: rigc "
                           "reads no DTD, so its entities would be left unexpanded");
-    pos_ = end == std::string_view::npos ? t_.size() : end + 1;
+    pos_ = end == t_.size() ? end : end + 1;
     return true;
   }
 

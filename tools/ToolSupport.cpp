@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -251,6 +252,9 @@ void warnUnusedInputs(const std::map<std::string, SourceLoc> &keyLocs,
                       const std::vector<std::string> &rigOutputs, DiagnosticEngine &diag) {
   std::set<std::string_view> inputs(rigInputs.begin(), rigInputs.end());
   std::set<std::string_view> outputs(rigOutputs.begin(), rigOutputs.end());
+  // Suggestions compare a key with every input: bound the work, so a file of
+  // many wrong keys against a rig of many plugs still answers at once.
+  size_t comparisonsLeft = 200'000;
   for (const auto &[plug, loc] : keyLocs) {
     if (inputs.count(plug))
       continue;
@@ -262,6 +266,10 @@ void warnUnusedInputs(const std::map<std::string, SourceLoc> &keyLocs,
       std::string_view best;
       unsigned bestDistance = ~0u;
       for (std::string_view candidate : inputs) {
+        const size_t longer = std::max(plug.size(), candidate.size());
+        if (longer - std::min(plug.size(), candidate.size()) > 2 || comparisonsLeft == 0)
+          continue; // farther than a suggestion goes, or out of budget
+        --comparisonsLeft;
         if (unsigned d = editDistance(plug, candidate); d < bestDistance) {
           bestDistance = d;
           best = candidate;
