@@ -47,6 +47,8 @@ public:
   /// Registers a buffer and returns its id (never 0).
   uint32_t addBuffer(std::string name, std::string text);
   /// Reads a file from disk; returns 0 and sets `error` when it cannot be read.
+  /// The path "-" is standard input, named "<stdin>" in diagnostics; it can be
+  /// read once.
   uint32_t addFile(const std::string &path, std::string &error);
   /// The path of every file addFile read, in order: the inputs no output of
   /// the run may replace (support/OutputFiles.h).
@@ -77,7 +79,12 @@ private:
   };
   std::vector<Buffer> buffers_;
   std::vector<std::string> filesRead_;
+  bool stdinRead_ = false;
 };
+
+/// The path meaning standard input, and the name diagnostics give it.
+inline constexpr const char *kStdinPath = "-";
+inline constexpr const char *kStdinName = "<stdin>";
 
 enum class Severity { Error, Warning, Note };
 

@@ -22,6 +22,7 @@
 #include "ir/Rig.h"
 #include "passes/PassManager.h"
 #include "tools/PassOptions.h"
+#include "tools/ReaderOptions.h"
 #include "tools/ToolSupport.h"
 #include "backend/CppEmitter.h"
 #include "backend/DotEmitter.h"
@@ -50,6 +51,7 @@ struct CompileOptions {
   std::string cppNamespace = "rig";
   PassFlags passes;
   DiagnosticFlags diagnostics;
+  ReaderFlags reader;
 };
 
 const char *const kCommand = "rigc compile";
@@ -58,12 +60,6 @@ backend::RigFileOptions rigFileOptions(const CompileOptions &o) {
   backend::RigFileOptions r;
   r.plugNames = o.plugNames != "strip";
   return r;
-}
-
-std::string formatFactor(double f) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "x%.9g", f);
-  return buf;
 }
 
 /// First line of the first error in a diagnostics text.
@@ -93,12 +89,13 @@ int listExpressions(const CompileOptions &o, SourceManager &sm, DiagnosticEngine
   };
   for (const std::string &path : o.inputs) {
     std::string ext = path.size() > 3 ? path.substr(path.size() - 3) : "";
-    if (ext != ".ma") {
+    const frontend::InputKind kind = o.reader.options.kind;
+    if (kind == frontend::InputKind::FromName ? ext != ".ma" : kind != frontend::InputKind::MayaAscii) {
       std::ostringstream errs;
       DiagnosticEngine quiet(sm, errs);
       std::vector<ast::Expression> exprs;
-      bool ok = frontend::readFile(path, sm, quiet, exprs);
-      os << path << ": " << exprs.size() << " expressions\n";
+      bool ok = frontend::readFile(path, sm, quiet, exprs, o.reader.options);
+      os << (path == kStdinPath ? kStdinName : path) << ": " << exprs.size() << " expressions\n";
       for (const ast::Expression &e : exprs) {
         std::ostringstream lowerErrs;
         DiagnosticEngine d(sm, lowerErrs);
@@ -117,13 +114,16 @@ int listExpressions(const CompileOptions &o, SourceManager &sm, DiagnosticEngine
     std::string error;
     uint32_t id = sm.addFile(path, error);
     if (id == 0) {
-      diag.errorInFile(path, error);
+      diag.errorInFile(path == kStdinPath ? kStdinName : path, error);
       return 1;
     }
     std::vector<frontend::MayaExpressionNode> nodes;
-    if (!frontend::scanMayaAscii(id, sm, diag, nodes))
+    frontend::MayaSceneUnits units;
+    if (!frontend::scanMayaAscii(id, sm, diag, nodes, &units))
       return 1;
-    os << path << ": " << nodes.size() << " expression nodes\n";
+    os << sm.name(id) << ": " << nodes.size() << " expression nodes (scene units " << units.linear << ", "
+       << units.angle << ", " << units.time << (units.declared ? "" : ": Maya's defaults")
+       << "; plugs in centimetres and degrees)\n";
     for (const frontend::MayaExpressionNode &node : nodes) {
       std::ostringstream errs;
       DiagnosticEngine d(sm, errs);
@@ -137,16 +137,19 @@ int listExpressions(const CompileOptions &o, SourceManager &sm, DiagnosticEngine
       for (size_t k = 0; k < node.inputs.size(); ++k) {
         const auto &in = node.inputs[k];
         os << "    in[" << k << "]  ";
-        if (!in.plug.empty())
-          os << in.plug << (in.factor != 1.0 ? "  " + formatFactor(in.factor) : "");
-        else
+        if (!in.plug.empty()) {
+          std::string units = frontend::describeWireUnits(in, /*input=*/true);
+          os << in.plug << (units.empty() ? "" : "  " + units);
+        } else {
           os << "= " << (in.constant ? *in.constant : 0.0) << (in.constant ? "" : " (unset)");
+        }
         os << "\n";
       }
       for (size_t k = 0; k < node.outputs.size(); ++k) {
         const auto &out = node.outputs[k];
+        std::string units = frontend::describeWireUnits(out, /*input=*/false);
         os << "    out[" << k << "] " << (out.plug.empty() ? "(unconnected)" : out.plug)
-           << (out.factor != 1.0 ? "  " + formatFactor(out.factor) : "") << "\n";
+           << (units.empty() ? "" : "  " + units) << "\n";
       }
       if (node.timeConnected)
         os << "    time  connected (`time` and `frame` are inputs the caller supplies)\n";
@@ -179,7 +182,8 @@ std::string depfileWord(const std::string &path) {
 std::string depfileText(const CompileOptions &o) {
   std::string text = depfileWord(o.output) + ":";
   for (const std::string &input : o.inputs)
-    text += " " + depfileWord(input);
+    if (input != kStdinPath) // standard input is no file a build system can watch
+      text += " " + depfileWord(input);
   return text + "\n";
 }
 
@@ -206,7 +210,7 @@ int emitAst(const CompileOptions &o, SourceManager &sm, DiagnosticEngine &diag, 
   std::vector<ast::Expression> expressions;
   bool ok = true;
   for (const std::string &path : o.inputs)
-    ok &= !diag.stopped() && frontend::readFile(path, sm, diag, expressions);
+    ok &= !diag.stopped() && frontend::readFile(path, sm, diag, expressions, o.reader.options);
   if (!ok || diag.errorCount() != 0)
     return 1;
   const NameFilter &filter = o.passes.instrumentation.filter;
@@ -230,6 +234,8 @@ static int compileInputs(CompileOptions &o, SourceManager &sm, DiagnosticEngine 
 /// Checks the flags, compiles, and writes the output and the depfile (and
 /// the --dump-dir files) together, only when everything succeeded.
 static int runCompile(CompileOptions &o) {
+  if (int usage = resolveReaderFlags("compile", o.inputs, o.reader))
+    return usage;
   SourceManager sm;
   DiagnosticEngine diag(sm, std::cerr);
   if (!applyDiagnosticFlags(o.diagnostics, diag, kCommand))
@@ -269,7 +275,7 @@ static int compileInputs(CompileOptions &o, SourceManager &sm, DiagnosticEngine 
   }
 
   ir::Module module;
-  if (!loadExpressionFiles(o.inputs, sm, diag, module)) {
+  if (!loadExpressionFiles(o.inputs, sm, diag, module, o.reader.options)) {
     reportPassWarnings(module, o.passes, diag);
     return 1;
   }
@@ -359,7 +365,10 @@ void addCompileCommand(CLI::App &app, int &exitCode) {
   auto opts = std::make_shared<CompileOptions>();
   CLI::App *cmd = app.add_subcommand(
       "compile", "Compile expression files (.xml export, .expr Expression Editor text, .ma scene)");
-  cmd->add_option("files", opts->inputs, "Expression files")->required();
+  cmd->add_option("files", opts->inputs, "Expression files (.xml, .dae, .expr, .ma; - for standard "
+                                         "input, with -x)")
+      ->required();
+  addReaderFlags(*cmd, opts->reader);
   cmd->add_option("-o,--output", opts->output, "Output file (default: stdout)");
   cmd->add_option("--emit", opts->emit,
                   "What to write: bytecode (default), ir, ast, cpp, json, dot")

@@ -15,9 +15,11 @@
 #include "tools/DiagnosticFlags.h"
 
 #include "backend/RigFile.h"
+#include "rigc/Program.h"
 #include "ir/Rig.h"
 #include "tools/EngineRunner.h"
 #include "tools/PassOptions.h"
+#include "tools/ReaderOptions.h"
 #include "tools/ToolSupport.h"
 #include "backend/CppEngine.h"
 
@@ -36,12 +38,37 @@ struct EvalOptions {
   std::string engine;
   PassFlags passes;
   DiagnosticFlags diagnostics;
+  ReaderFlags reader;
 };
 
 const char *const kCommand = "rigc eval";
+
+/// warnUnusedInputs for a compiled rig: its plugs by name, or, in a file
+/// without names, the given keys whose hash is one of its plugs'.
+void warnUnusedRigbInputs(const std::vector<uint8_t> &rigb,
+                          const std::map<std::string, SourceLoc> &inputLocs, DiagnosticEngine &diag) {
+  Program program;
+  if (inputLocs.empty() || !Program::load(rigb, program).ok())
+    return; // evaluateRigWithVm reports a file it refuses
+  std::vector<std::string> read, written;
+  for (uint32_t plug = 0; plug < program.plugCount(); ++plug) {
+    std::vector<std::string> &side = program.isOutput(plug) ? written : read;
+    if (program.hasPlugNames()) {
+      side.emplace_back(program.plugName(plug));
+      continue;
+    }
+    for (const auto &[name, loc] : inputLocs)
+      if (format::fnv1a32(name) == program.plugHash(plug))
+        side.push_back(name);
+  }
+  warnUnusedInputs(inputLocs, read, written, diag);
+}
+
 } // namespace
 
 static int runEval(EvalOptions &o) {
+  if (int usage = resolveReaderFlags("eval", o.inputs, o.reader))
+    return usage;
   SourceManager sm;
   DiagnosticEngine diag(sm, std::cerr);
   if (!applyDiagnosticFlags(o.diagnostics, diag, kCommand))
@@ -53,11 +80,12 @@ static int runEval(EvalOptions &o) {
   for (const std::string &path : o.inputs)
     files.addInput(path); // a .rigb is read as bytes, not through `sm`
   std::map<std::string, float> inputs, outputs;
-  if (!o.values.empty() && !readInputValues(o.values, sm, diag, inputs))
+  std::map<std::string, SourceLoc> inputLocs;
+  if (!o.values.empty() && !readInputValues(o.values, sm, diag, inputs, &inputLocs))
     return 1;
 
-  // A compiled rig: one .rigb file, evaluated by a VM.
-  if (o.inputs.size() == 1) {
+  // A compiled rig: one .rigb file, evaluated by a VM (unless -x says what the file is).
+  if (o.inputs.size() == 1 && o.inputs[0] != kStdinPath && o.reader.kind.empty()) {
     std::vector<uint8_t> bytes;
     if (!readBinaryFile(o.inputs[0], bytes, diag))
       return 1;
@@ -66,6 +94,7 @@ static int runEval(EvalOptions &o) {
       if (engine != "vm-recursive" && engine != "vm-iterative")
         return usageError(diag, o.inputs[0], "a compiled .rigb runs on --engine=vm-recursive or "
                                              "vm-iterative, not '" + engine + "'");
+      warnUnusedRigbInputs(bytes, inputLocs, diag);
       if (!evaluateRigWithVm(bytes, engine == "vm-recursive", inputs, outputs, diag))
         return 1;
       files.add(o.output, formatOutputValues(outputs));
@@ -74,9 +103,16 @@ static int runEval(EvalOptions &o) {
   }
 
   ir::Module module;
-  if (!loadExpressionFiles(o.inputs, sm, diag, module)) {
+  if (!loadExpressionFiles(o.inputs, sm, diag, module, o.reader.options)) {
     reportPassWarnings(module, o.passes, diag);
     return 1;
+  }
+  {
+    std::vector<std::string> written;
+    for (const ir::Function &f : module.functions)
+      for (const ir::OutputDecl &out : f.outputs)
+        written.push_back(out.plug);
+    warnUnusedInputs(inputLocs, ir::externalInputs(module), written, diag);
   }
   if (!runPasses(module, o.passes, diag, std::cerr))
     return 1;
@@ -102,7 +138,10 @@ void addEvalCommand(CLI::App &app, int &exitCode) {
   CLI::App *cmd = app.add_subcommand(
       "eval", "Evaluate a rig (expression files or a compiled .rigb) on plug values and print "
               "its outputs");
-  cmd->add_option("files", opts->inputs, "Expression files, or one compiled .rigb")->required();
+  cmd->add_option("files", opts->inputs,
+                  "Expression files (- for standard input, with -x), or one compiled .rigb")
+      ->required();
+  addReaderFlags(*cmd, opts->reader);
   cmd->add_option("--inputs", opts->values, "JSON object: plug name -> value");
   cmd->add_option("-o,--output", opts->output, "Output file (default: stdout)");
   cmd->add_option("--engine", opts->engine,

@@ -31,6 +31,7 @@
 #include "rigc/Character.h"
 #include "tools/EngineRunner.h"
 #include "tools/PassOptions.h"
+#include "tools/ReaderOptions.h"
 #include "tools/ToolSupport.h"
 
 #include <CLI/CLI.hpp>
@@ -59,6 +60,7 @@ struct PoseOptions {
   bool outputGiven = false; ///< -o was on the command line
   PassFlags passes;
   DiagnosticFlags diagnostics;
+  ReaderFlags reader;
 };
 
 const char *const kCommand = "rigc pose";
@@ -117,7 +119,7 @@ bool compileCharacter(const PoseOptions &o, SourceManager &sm, DiagnosticEngine 
   }
   if (rigb.empty()) {
     ir::Module module;
-    if (!loadExpressionFiles(rig.expressionFiles, sm, diag, module)) {
+    if (!loadExpressionFiles(rig.expressionFiles, sm, diag, module, o.reader.options)) {
       reportPassWarnings(module, o.passes, diag);
       return false;
     }
@@ -129,6 +131,8 @@ bool compileCharacter(const PoseOptions &o, SourceManager &sm, DiagnosticEngine 
 }
 
 int runPose(PoseOptions &o) {
+  if (int usage = resolveReaderFlags("pose", {}, o.reader))
+    return usage;
   SourceManager sm;
   DiagnosticEngine diag(sm, std::cerr);
   if (!applyDiagnosticFlags(o.diagnostics, diag, kCommand))
@@ -267,6 +271,8 @@ void addPoseCommand(CLI::App &app, int &exitCode) {
                   "Write the compiled character (.rigc: skeleton + bytecode) an engine loads");
   addPassFlags(*cmd, opts->passes, /*withOptLevels=*/true);
   addDiagnosticFlags(*cmd, opts->diagnostics);
+  // -x and --allow-empty apply to the expression files the rig description lists.
+  addReaderFlags(*cmd, opts->reader);
   cmd->callback([opts, output, &exitCode] {
     opts->outputGiven = output->count() > 0;
     exitCode = runPose(*opts);
