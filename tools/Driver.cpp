@@ -2,6 +2,7 @@
 #include "tools/Driver.h"
 
 #include "rigc/Format.h"
+#include "support/OutputFiles.h"
 #include "tools/Commands.h"
 
 #include <CLI/CLI.hpp>
@@ -19,6 +20,16 @@
 namespace rigc::tools {
 
 namespace {
+
+/// Help and version text go through std::cout; a full disk or a closed pipe
+/// there is an error too (the outputs themselves report their own).
+int checkedExit(int exitCode) {
+  if (!std::cout.flush()) {
+    std::cerr << "rigc: error: cannot write to standard output\n";
+    return 1;
+  }
+  return exitCode;
+}
 
 /// Parses and runs; CLI11's own outcomes (help, version, usage errors) are
 /// handled here, anything else propagates to runCommandLine's handler.
@@ -54,24 +65,27 @@ int parseAndRun(const std::vector<std::string> &args) {
   try {
     app.parse(static_cast<int>(args.size()), argv.data());
   } catch (const CLI::CallForHelp &e) {
-    return app.exit(e);
+    return checkedExit(app.exit(e));
   } catch (const CLI::CallForAllHelp &e) {
-    return app.exit(e);
+    return checkedExit(app.exit(e));
   } catch (const CLI::CallForVersion &e) {
-    return app.exit(e);
+    return checkedExit(app.exit(e));
   } catch (const CLI::ParseError &e) {
     app.exit(e);
     return 2;
   }
-  return exitCode;
+  return checkedExit(exitCode);
 }
 
 /// Points std::cout and std::cerr at other buffers until destroyed.
 class RedirectStandardStreams {
 public:
   RedirectStandardStreams(std::ostream &out, std::ostream &err)
-      : out_(std::cout.rdbuf(out.rdbuf())), err_(std::cerr.rdbuf(err.rdbuf())) {}
+      : out_(std::cout.rdbuf(out.rdbuf())), err_(std::cerr.rdbuf(err.rdbuf())) {
+    setStandardStreamsRedirected(true); // the outputs staged for stdout too
+  }
   ~RedirectStandardStreams() {
+    setStandardStreamsRedirected(false);
     std::cout.flush();
     std::cerr.flush();
     std::cout.rdbuf(out_);

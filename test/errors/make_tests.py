@@ -33,7 +33,7 @@ def caret(line_bytes, col, length):
 
 class Case:
     def __init__(self, name, ext, text, line, token, message, length=None, nth=0, severity='error',
-                 cmd='compile', extra='', note=None):
+                 cmd='compile', extra='', note=None, wflag=None):
         self.__dict__.update(locals())
 
 def write(fname, header, cases, setup=''):
@@ -61,7 +61,9 @@ def write(fname, header, cases, setup=''):
             lines.append('# RUN: not test -e %s' % o)
         else:
             lines.append('# RUN: %%rigc %s %s%s -o %s 2>&1 | FileCheck %%s --strict-whitespace --check-prefix=%s' % (c.cmd, f, c.extra, o, p))
-        lines.append('# %s: {{^.*/}}%s.%s:%d:%d: %s: %s{{$}}' % (p, c.name, c.ext, c.line, col, c.severity, re.sub(r'(\{\{|\[\[)', lambda m: '{{' + re.escape(m.group(0)) + '}}', c.message)))
+        # A warning prints its name, as support/Warnings.def spells it.
+        message = c.message + (' [-W%s]' % c.wflag if c.wflag else '')
+        lines.append('# %s: {{^.*/}}%s.%s:%d:%d: %s: %s{{$}}' % (p, c.name, c.ext, c.line, col, c.severity, re.sub(r'(\{\{|\[\[)', lambda m: '{{' + re.escape(m.group(0)) + '}}', message)))
         if len(srcline) > 512:
             # Shown as a 512-byte window from max(0, col-1-256), with '...' where cut.
             begin = max(0, col - 1 - 256)
@@ -131,7 +133,7 @@ unsupported-mel.expr, unknown-function.expr, arity.expr), with location and care
 
 lower = [
     Case('redeclared-type', 'expr', 'float $a = 1;\nint $a = 2;\nA.tx = $a;\n', 2, '$a', "'$a' is redeclared with a different type", note='previous declaration is here'),
-    Case('redeclared', 'expr', 'float $a = 1;\nfloat $a = 2;\nA.tx = $a;\n', 2, '$a', "redeclaration of '$a'; this is an assignment to the existing variable", severity='warning'),
+    Case('redeclared', 'expr', 'float $a = 1;\nfloat $a = 2;\nA.tx = $a;\n', 2, '$a', "redeclaration of '$a'; this is an assignment to the existing variable", severity='warning', wflag='redeclaration'),
     Case('read-output', 'xml', X('.O[0] = 1; .O[1] = .O[0] + 1;', o='o0="A.tx" o1="A.ty"'), 2, '.O[0] +', "cannot read output '.O[0]': outputs are write-only (use a local variable to reuse the value)", length=5),
 ]
 write('lower.test', '''
@@ -140,13 +142,27 @@ read-assigned-plug, division-by-zero, int-division-warning), with location and c
 
 readers = [
     Case('no-ixp', 'xml', '<rig>\n  <expression id="e" o0="A.tx"/>\n</rig>\n', 2, '<expression', "<expression> element has no 'ixp' attribute (the expression text)"),
-    Case('bad-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="0 abc"/>\n</rig>\n', 2, '<expression', "invalid number 'abc' in the 'init' attribute", length=1),
-    Case('plug-index-too-large', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" i5000="B.ty"/>\n</rig>\n', 2, '<expression', "attribute 'i5000' has an index larger than 4095", length=1),
-    Case('extra-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="1 2"/>\n</rig>\n', 2, '<expression', "'init' has 2 values but the expression has 1 output(s); the extra values are ignored", length=1, severity='warning'),
+    Case('bad-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="0 abc"/>\n</rig>\n', 2, '0 abc', "invalid number 'abc' in the 'init' attribute", length=1),
+    Case('plug-index-too-large', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" i5000="B.ty"/>\n</rig>\n', 2, 'B.ty', "attribute 'i5000' has an index larger than 4095", length=1),
+    # Plug names are checked where they enter (rigc/PlugName.h), at the byte; i0="" is no plug.
+    Case('empty-plug', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = .I[0];" i0="" o0="A.tx"/>\n</rig>\n', 2, '" o0', "attribute 'i0' names no plug (an empty plug name); write Node.attribute", length=1),
+    Case('bad-plug-byte', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = .I[0];" i0="B.t-y" o0="A.tx"/>\n</rig>\n', 2, '-y', "plug name 'B.t-y' has byte 0x2D ('-') at offset 3; plug names are ASCII letters, digits and _ : | . [ ]", length=1),
+    Case('bad-plug-byte-reference', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = .I[0];" i0="B&#233;.ty" o0="A.tx"/>\n</rig>\n', 2, '&#233;', "plug name 'B\\xC3\\xA9.ty' has byte 0xC3 at offset 1; plug names are ASCII letters, digits and _ : | . [ ]", length=1),
+    Case('long-plug', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="' + 'N' * 1030 + '.tx"/>\n</rig>\n', 2, 'N', "plug name '" + 'N' * 77 + "...' is 1033 bytes long; at most 1024 fit", nth=1024),
+    # Values come from one reading of the file, with XML's rules for '&'.
+    Case('bare-ampersand', 'xml', X('.O[0] = .I[0] > 0 && .I[0] < 1;'), 2, '&&', "'&' in an XML attribute must start a reference (&amp; &lt; &gt; &quot; &apos; &#N; &#xN;): write '&' as '&amp;' ('&&' as '&amp;&amp;')", length=1),
+    Case('reference-to-nul', 'xml', X('.O[0] = 1;&#0;'), 2, '&#0;', "character reference '&#0;' is not a character (XML allows 1 to 0x10FFFF)", length=1),
+    # Content tinyxml2 would drop, and a DTD rigc does not read.
+    Case('element-after-root', 'xml', '<rig>\n  <expression ixp=".O[0] = 1;" o0="A.tx"/>\n</rig>\n<expression ixp=".O[0] = 2;" o0="B.tx"/>\n', 4, '<expression', "an element after the root element 'rig' ended: an XML document ends with its root element (remove it, or move it inside)", length=1),
+    Case('text-after-root', 'xml', '<rig>\n  <expression ixp=".O[0] = 1;" o0="A.tx"/>\n</rig> trailing words\n', 3, 'trailing', "text after the root element 'rig' ended: an XML document ends with its root element (remove it, or move it inside)", length=1),
+    Case('doctype-subset', 'xml', '<!DOCTYPE rig [ <!ENTITY d "2"> ]>\n<rig>\n  <expression ixp=".O[0] = 1;" o0="A.tx"/>\n</rig>\n', 1, '[', "a DOCTYPE with an internal subset ('[...]') is not supported: rigc reads no DTD, so its entities would be left unexpanded", length=1),
+    Case('extra-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="1 2"/>\n</rig>\n', 2, '<expression', "'init' has 2 values but the expression has 1 output(s); the extra values are ignored", length=1, severity='warning', wflag='extra-init'),
     Case('named-plug-in-ixp', 'xml', X('.O[0] = B.ty;'), 2, 'B.ty', "named plug 'B.ty' in internal expression text: internal text reads inputs as .I[n]"),
     Case('named-output-in-ixp', 'xml', X('A.tx = 1;'), 2, 'A.tx', "named plug 'A.tx' in internal expression text: internal text writes outputs as .O[n]"),
     Case('internal-ref-in-expr', 'expr', 'A.tx = .I[0];\n', 1, '.I[0]', "internal reference '.I[0]' in Expression Editor text; write the plug name (Node.attribute)"),
     Case('internal-out-in-expr', 'expr', '.O[0] = 1;\n', 1, '.O[0]', "internal reference '.O[0]' in Expression Editor text; write the plug name (Node.attribute)"),
+    # A plug name over 1024 bytes in Expression Editor text, at its 1025th byte.
+    Case('long-plug-expr', 'expr', 'A.tx = ' + 'N' * 1030 + '.ty;\n', 1, 'N', "plug name '" + 'N' * 77 + "...' is 1033 bytes long; at most 1024 fit", nth=1024),
 ]
 write('readers.test', '''
 Diagnostics of frontend/Readers.cpp (XML export and Expression Editor text) not already tested
@@ -168,12 +184,15 @@ Diagnostics of ir/Parser.cpp (rigc opt on textual IR) not already tested in test
 TWO = '<rig>\n  <expression id="a" ixp=".O[0] = .I[0] * 2;" o0="A.tx" i0="B.ty"/>\n  <expression id="b" ixp=".O[0] = .I[0] + 1;" o0="A.tx" i0="B.tz"/>\n</rig>\n'
 CYC = '<rig>\n  <expression id="a" ixp=".O[0] = .I[0] * 2;" o0="A.tx" i0="B.ty"/>\n  <expression id="b" ixp=".O[0] = .I[0] + 1;" o0="B.ty" i0="A.tx"/>\n</rig>\n'
 TWICE = '<rig>\n  <expression id="a" ixp=".O[0] = 1; .O[1] = 2;" o0="A.tx" o1="A.tx"/>\n</rig>\n'
+# A.tx and A.translateX are one plug (rigc/PlugName.h): written under both spellings is written twice.
+TWO_SPELLINGS = '<rig>\n  <expression id="a" ixp=".O[0] = 1; .O[1] = 2;" o0="A.tx" o1="A.translateX"/>\n</rig>\n'
 MANY = '<rig>\n  <expression id="wide" ixp=".O[0] = ' + ' + '.join('.I[%d]' % i for i in range(300)) + ';" o0="A.tx" ' + ' '.join('i%d="B%d.ty"' % (i, i) for i in range(300)) + '/>\n</rig>\n'
 # Rig errors are located at the expression's text (the function's location).
 rig = [
-    Case('duplicate-output', 'xml', TWO, 3, '.O[0]', "plug 'A.tx' is written by both '@a' and '@b'", length=1),
-    Case('written-twice', 'xml', TWICE, 2, '.O[0]', "plug 'A.tx' is written twice by '@a'", length=1),
-    Case('missing-input', 'xml', '<rig>\n  <expression id="a" ixp=".O[0] = .I[0] * 2;" o0="A.tx" i0="Nobody.ty"/>\n</rig>\n', 2, '.O[0]', "missing input 'Nobody.ty' (read by '@a')", length=1, cmd='eval', extra=' --inputs %t/empty.json'),
+    Case('duplicate-output', 'xml', TWO, 3, '.O[0]', "plug 'A.translateX' is written by both '@a' and '@b'", length=1),
+    Case('written-twice', 'xml', TWICE, 2, '.O[0]', "plug 'A.translateX' is written twice by '@a'", length=1),
+    Case('written-twice-two-spellings', 'xml', TWO_SPELLINGS, 2, '.O[0]', "plug 'A.translateX' is written twice by '@a'", length=1),
+    Case('missing-input', 'xml', '<rig>\n  <expression id="a" ixp=".O[0] = .I[0] * 2;" o0="A.tx" i0="Nobody.ty"/>\n</rig>\n', 2, '.O[0]', "missing input 'Nobody.translateY' (read by '@a')", length=1, cmd='eval', extra=' --inputs %t/empty.json'),
     Case('too-many-inputs', 'xml', MANY, 2, '.O[0]', "expression '@wide' has 300 inputs; at most 256 fit in one expression", length=1),
 ]
 write('rig.test', '''
@@ -187,10 +206,19 @@ maya = [
     Case('ixp-not-string', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" 3;\n'), 3, '".ixp"', "expression 'e1': .ixp is not a string value", length=1),
     Case('maya-named-read', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" ".O[0] = B.ty;";\nconnectAttr "e1.out[0]" "A.tx";\n'), 3, 'B.ty', "plug 'B.ty' in the internal text of expression 'e1': .ixp reads inputs as .I[n]"),
     Case('maya-named-write', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" "A.tx = 1;";\n'), 3, 'A.tx', "plug 'A.tx' assigned in the internal text of expression 'e1': .ixp writes outputs as .O[n]"),
+    # Maya refuses or renames a second node of one name; rigc names both lines.
+    Case('maya-duplicate-node', 'ma', ma('createNode joint -n "J";\ncreateNode transform -n "K";\ncreateNode joint -n "J";\n'), 4, 'createNode', "a node named 'J' is created twice, at line 2 and line 4 (Maya renames or refuses the second)", length=1),
+    # A statement that does not start with a command name: not a scene.
+    Case('maya-not-a-statement', 'ma', ma('createNode joint -n "J";\n{ 3 + 4 };\n'), 3, '{', "expected a MEL command at the start of a statement, found '{': this is not a Maya ASCII scene", length=1),
+    # Plug names are checked where the scene names them (rigc/PlugName.h): the byte, and a name
+    # longer than 1024 bytes at its 1025th byte.
+    Case('maya-bad-plug-byte', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" ".O[0] = .I[0];";\nconnectAttr "Driver-1.tx" "e1.in[0]";\nconnectAttr "e1.out[0]" "A.tx";\n'), 4, '-', "plug name 'Driver-1.tx' has byte 0x2D ('-') at offset 6; plug names are ASCII letters, digits and _ : | . [ ]"),
+    Case('maya-long-plug', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" ".O[0] = 1;";\nconnectAttr "e1.out[0]" "' + 'N' * 1100 + '.tx";\n'), 4, 'N', "plug name '" + 'N' * 77 + "...' is 1103 bytes long; at most 1024 fit", nth=1024),
+    Case('maya-bad-node-name', 'ma', ma('createNode expression -n "my expr";\n\tsetAttr ".ixp" -type "string" ".O[0] = 1;";\n'), 2, ' expr"', "plug name 'my expr.output[0]' has byte 0x20 at offset 2; plug names are ASCII letters, digits and _ : | . [ ]", length=1),
 ]
 maya += [
-    Case('maya-fan-out', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" ".O[0] = 1;";\nconnectAttr "e1.out[0]" "A.tx";\nconnectAttr "e1.out[0]" "C.tx";\n'), 2, 'createNode', "expression 'e1': .O[0] also drives 'C.translateX'; only its first destination 'A.translateX' is compiled", length=1, severity='warning'),
-    Case('maya-no-ixp', 'ma', ma('createNode expression -n "e1";\ncreateNode expression -n "e2";\n\tsetAttr ".ixp" -type "string" ".O[0] = 1;";\nconnectAttr "e2.out[0]" "A.tx";\n'), 2, 'createNode', "expression node 'e1' has no .ixp text; skipped", length=1, severity='warning'),
+    Case('maya-fan-out', 'ma', ma('createNode expression -n "e1";\n\tsetAttr ".ixp" -type "string" ".O[0] = 1;";\nconnectAttr "e1.out[0]" "A.tx";\nconnectAttr "e1.out[0]" "C.tx";\n'), 2, 'createNode', "expression 'e1': .O[0] also drives 'C.translateX'; only its first destination 'A.translateX' is compiled", length=1, severity='warning', wflag='output-fanout'),
+    Case('maya-no-ixp', 'ma', ma('createNode expression -n "e1";\ncreateNode expression -n "e2";\n\tsetAttr ".ixp" -type "string" ".O[0] = 1;";\nconnectAttr "e2.out[0]" "A.tx";\n'), 2, 'createNode', "expression node 'e1' has no .ixp text; skipped", length=1, severity='warning', wflag='empty-expression'),
 ]
 write('maya.test', '''
 Diagnostics of frontend/MayaAscii.cpp not already tested in test/maya (errors.test: MEL

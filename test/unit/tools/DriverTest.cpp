@@ -81,7 +81,8 @@ TEST(Driver, InProcessRunsKeepTheExitCodes) {
   EXPECT_EQ(version.status, 0);
   EXPECT_EQ(version.out, "rigc 0.1.0\nwrites .rigb bytecode format version 3\n");
   EXPECT_EQ(runRigc({}).status, 2);                      // no subcommand: usage
-  EXPECT_EQ(runRigc({"eval", "/no/such/file"}).status, 2); // CLI11's ExistingFile: usage
+  EXPECT_EQ(runRigc({"eval", "/no/such/file"}).status, 1); // a missing input: an input error
+  EXPECT_EQ(runRigc({"eval", "a.expr", "--frobnicate"}).status, 2); // an unknown flag: usage
   // The streams are the process's again afterwards.
   std::ostringstream out, err;
   tools::runCommandLine({"rigc", "--version"}, out, err);
