@@ -1,8 +1,11 @@
 #include "support/Diagnostics.h"
 
 #include <algorithm>
-#include <fstream>
-#include <iostream>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
 #include <ostream>
 #include <sstream>
 
@@ -33,32 +36,50 @@ uint32_t SourceManager::addBuffer(std::string name, std::string text) {
 }
 
 namespace {
-/// The largest input file addFile reads (docs/reliability.md "Limits"): the
-/// largest real rig export is a few MiB; a bigger file is refused with an
-/// error rather than read into memory.
-constexpr size_t kMaxSourceFileBytes = size_t(64) << 20;
-} // namespace
-
-namespace {
-/// Reads `in` in chunks and stops past the limit, so a huge (or endless,
+/// Reads `file` in chunks and stops past `maxBytes`, so a huge (or endless,
 /// e.g. a pipe) input is refused with a message instead of exhausting memory.
-bool readStream(std::istream &in, const std::string &name, std::string &text, std::string &error) {
+/// stdio, not iostreams: a read error is a return value here, never an
+/// exception (a std::ifstream read through a streambuf iterator throws).
+bool readOpenFile(std::FILE *file, const std::string &name, size_t maxBytes, std::string &bytes,
+                  std::string &error) {
   char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxSourceFileBytes) {
-      error = "file '" + name + "' is larger than " + std::to_string(kMaxSourceFileBytes >> 20) +
+  size_t n;
+  while ((n = std::fread(chunk, 1, sizeof chunk, file)) > 0) {
+    bytes.append(chunk, n);
+    if (bytes.size() > maxBytes) {
+      bytes.clear();
+      error = "file '" + name + "' is larger than " + std::to_string(maxBytes >> 20) +
               " MiB, the limit for one input";
       return false;
     }
   }
-  if (in.bad()) {
-    error = "cannot read file '" + name + "'";
+  if (std::ferror(file)) {
+    const int code = errno;
+    bytes.clear();
+    error = "cannot read file '" + name + "'" + (code ? std::string(": ") + std::strerror(code) : "");
     return false;
   }
   return true;
 }
 } // namespace
+
+bool readWholeFile(const std::string &path, size_t maxBytes, std::string &bytes,
+                   std::string &error) {
+  bytes.clear();
+  // A directory opens like a file and fails only when read: say what it is.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    error = "'" + path + "' is a directory, not a file";
+    return false;
+  }
+  std::unique_ptr<std::FILE, int (*)(std::FILE *)> file(std::fopen(path.c_str(), "rb"),
+                                                        std::fclose);
+  if (!file) {
+    error = "cannot open file '" + path + "'";
+    return false;
+  }
+  return readOpenFile(file.get(), path, maxBytes, bytes, error);
+}
 
 uint32_t SourceManager::addFile(const std::string &path, std::string &error) {
   filesRead_.push_back(path);
@@ -69,16 +90,11 @@ uint32_t SourceManager::addFile(const std::string &path, std::string &error) {
       return 0;
     }
     stdinRead_ = true;
-    if (!readStream(std::cin, kStdinName, text, error))
+    if (!readOpenFile(stdin, kStdinName, kMaxSourceFileBytes, text, error))
       return 0;
     return addBuffer(kStdinName, std::move(text));
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open file '" + path + "'";
-    return 0;
-  }
-  if (!readStream(in, path, text, error))
+  if (!readWholeFile(path, kMaxSourceFileBytes, text, error))
     return 0;
   return addBuffer(path, std::move(text));
 }

@@ -201,9 +201,22 @@ bool writeTemporary(Plan &plan, const std::string &data, std::string &why) {
   return ok;
 }
 
+/// setStandardStreamsRedirected's switch.
+bool standardStreamsRedirected = false;
+
+/// Writes to std::cout or std::cerr (redirected by an in-process caller).
+bool writeToStream(std::ostream &stream, const std::string &data, std::string &why) {
+  if (stream.write(data.data(), static_cast<std::streamsize>(data.size())).flush())
+    return true;
+  why = std::string("cannot write to ") + (&stream == &std::cout ? "standard output" : "standard error");
+  return false;
+}
+
 bool writeStraight(const std::string &path, Plan &plan, const std::string &data, std::string &why) {
   int error = 0;
   if (plan.kind == Plan::Kind::Descriptor) {
+    if (standardStreamsRedirected && (plan.fd == STDOUT_FILENO || plan.fd == STDERR_FILENO))
+      return writeToStream(plan.fd == STDOUT_FILENO ? std::cout : std::cerr, data, why);
     std::cout.flush(); // anything printed before comes first
     if (!writeAll(plan.fd, data, error)) {
       why = "cannot write to " + descriptorName(plan.fd) + ": " + std::strerror(error);
@@ -339,6 +352,8 @@ bool OutputSet::commit(DiagnosticEngine &diag) {
   }
   return true;
 }
+
+void setStandardStreamsRedirected(bool redirected) { standardStreamsRedirected = redirected; }
 
 bool writeOutputFile(const std::string &path, const std::string &data, DiagnosticEngine &diag,
                      const std::string &flag) {

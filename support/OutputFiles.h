@@ -73,6 +73,12 @@ private:
   std::vector<std::string> inputs_;
 };
 
+/// For in-process runs (tools::runCommandLine given its own streams): while
+/// set, what commit() writes to standard output or standard error goes to
+/// std::cout or std::cerr, which the caller has pointed elsewhere, instead of
+/// descriptors 1 and 2. Off (the descriptors, with their errno) by default.
+void setStandardStreamsRedirected(bool redirected);
+
 /// One file as commit() writes it: OutputSet{path, data}.commit(diag).
 bool writeOutputFile(const std::string &path, const std::string &data, DiagnosticEngine &diag,
                      const std::string &flag = "-o");

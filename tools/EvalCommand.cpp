@@ -89,13 +89,13 @@ static int runEval(EvalOptions &o) {
     std::vector<uint8_t> bytes;
     if (!readBinaryFile(o.inputs[0], bytes, diag))
       return 1;
-    if (looksLikeRigFile(bytes)) {
+    if (isCompiledRig(o.inputs[0], bytes)) {
       std::string engine = o.engine.empty() ? "vm-recursive" : o.engine;
       if (engine != "vm-recursive" && engine != "vm-iterative")
         return usageError(diag, o.inputs[0], "a compiled .rigb runs on --engine=vm-recursive or "
                                              "vm-iterative, not '" + engine + "'");
       warnUnusedRigbInputs(bytes, inputLocs, diag);
-      if (!evaluateRigWithVm(bytes, engine == "vm-recursive", inputs, outputs, diag))
+      if (!evaluateRigWithVm(bytes, engine == "vm-recursive", inputs, outputs, diag, o.inputs[0]))
         return 1;
       files.add(o.output, formatOutputValues(outputs));
       return files.commit(diag) ? 0 : 1;

@@ -84,7 +84,7 @@ std::string notARigDescription(const std::string &path, const std::vector<uint8_
   const std::string needs = "rigc pose needs a rig description (RIG.json: the skeleton, and the "
                             "expression files that drive it) or a character (.rigc)";
   const std::string listIt = "; list it in a rig description's \"expressions\"";
-  if (looksLikeRigFile(bytes))
+  if (isCompiledRig(path, bytes))
     return needs + ", not a compiled rig (.rigb: expressions without a skeleton)" + listIt;
   std::string ext = std::filesystem::path(path).extension().string();
   for (char &c : ext)
@@ -110,14 +110,15 @@ bool compileCharacter(const PoseOptions &o, SourceManager &sm, DiagnosticEngine 
   if (!frontend::readRigDescription(o.input, sm, diag, rig))
     return false;
   std::vector<uint8_t> rigb;
+  bool compiled = false;
   if (rig.expressionFiles.size() == 1) {
     files.addInput(rig.expressionFiles[0]); // read as bytes, not through `sm`
     if (!readBinaryFile(rig.expressionFiles[0], rigb, diag))
       return false;
-    if (!looksLikeRigFile(rigb))
-      rigb.clear();
+    // A compiled rig, even a damaged one, goes to the runtime's verifier.
+    compiled = isCompiledRig(rig.expressionFiles[0], rigb);
   }
-  if (rigb.empty()) {
+  if (!compiled) {
     ir::Module module;
     if (!loadExpressionFiles(rig.expressionFiles, sm, diag, module, o.reader.options)) {
       reportPassWarnings(module, o.passes, diag);
@@ -151,7 +152,9 @@ int runPose(PoseOptions &o) {
   std::vector<uint8_t> bytes;
   if (!readBinaryFile(o.input, bytes, diag))
     return 1;
-  if (!looksLikeCharacterFile(bytes)) {
+  // A file named .rigc is a character even with a bad magic: the loader says
+  // what is wrong with it, rather than a JSON error from reading it as JSON.
+  if (!looksLikeCharacterFile(bytes) && !hasExtension(o.input, ".rigc")) {
     if (std::string why = notARigDescription(o.input, bytes); !why.empty()) {
       diag.errorInFile(o.input, why);
       return 1;
@@ -215,7 +218,7 @@ int runPose(PoseOptions &o) {
   auto matrices = [&](const char *key, const std::vector<Mat4> &ms) {
     os << "  \"" << key << "\": {";
     for (uint32_t j = 0; j < character.jointCount(); ++j)
-      os << (j ? ",\n" : "\n") << "    " << nlohmann::json(std::string(character.jointName(j))).dump()
+      os << (j ? ",\n" : "\n") << "    " << jsonQuoted(character.jointName(j))
          << ": " << matrixText(ms[j]);
     os << "\n  }";
   };
@@ -228,7 +231,7 @@ int runPose(PoseOptions &o) {
       for (uint32_t i = 0; i < p.plugCount(); ++i) {
         if (p.isOutput(i) != outputs)
           continue;
-        os << (first ? "\n" : ",\n") << "      " << nlohmann::json(std::string(p.plugName(i))).dump()
+        os << (first ? "\n" : ",\n") << "      " << jsonQuoted(p.plugName(i))
            << ": " << number(scratch[i]);
         first = false;
       }

@@ -14,6 +14,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rigc::tools {
@@ -49,8 +50,14 @@ void warnUnusedInputs(const std::map<std::string, SourceLoc> &keyLocs,
                       const std::vector<std::string> &rigInputs,
                       const std::vector<std::string> &rigOutputs, DiagnosticEngine &diag);
 
+/// `text` as a JSON string literal, quotes included. Never throws: a byte
+/// sequence that is not UTF-8 (which the readers and loaders keep out of
+/// plug names, but a writer must not depend on that) becomes U+FFFD.
+std::string jsonQuoted(std::string_view text);
+
 /// Formats plug -> value as a JSON object with sorted keys, one per line; the
 /// numbers are the shortest spellings that read back as the same float32.
+/// Never throws (keys go through jsonQuoted).
 std::string formatOutputValues(const std::map<std::string, float> &values);
 
 } // namespace rigc::tools

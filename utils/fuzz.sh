@@ -15,7 +15,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${RIGC_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 seconds="${1:-60}"
 shift || true
-all=(fuzz_expr fuzz_xml fuzz_ir fuzz_maya fuzz_rigb fuzz_differential)
+all=(fuzz_expr fuzz_xml fuzz_ir fuzz_maya fuzz_rigb fuzz_differential fuzz_commands)
 [ -f "$root/frontend/RigDescription.h" ] && [ -f "$root/fuzz/fuzz_rig_json.cpp" ] && all+=(fuzz_rig_json)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
@@ -34,8 +34,13 @@ for t in "${targets[@]}"; do
   # -max_len 65536: large enough for the biggest seed (a whole rig) and for the deep-nesting
   # limits; -timeout 10: any single input taking longer is a hang. -rss_limit_mb: 2 GB.
   # With -jobs libFuzzer writes its child's log as fuzz-<n>.log in the current directory.
+  # fuzz_commands touches tens of thousands of coverage features per input, and libFuzzer's
+  # entropic schedule (UpdateFeatureFrequency) then took half its time: without it the target
+  # runs three times as many inputs.
+  extra=()
+  [ "$t" = fuzz_commands ] && extra=(-entropic=0)
   if (cd "$build/findings" && "$build/fuzz/$t" "$work" "$root/fuzz/corpus/$t" -max_total_time="$seconds" -jobs=1 -workers=1 \
-       -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+       -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 ${extra[@]+"${extra[@]}"} \
        -artifact_prefix="$build/findings/$t-" >"$log" 2>&1); then
     result=ok
   else
