@@ -8,11 +8,17 @@
 //===----------------------------------------------------------------------===//
 #include "frontend/RigDescription.h"
 
+#include "ir/Printer.h"
+#include "support/Float32.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <set>
+#include <unordered_map>
 #include <variant>
 
 namespace rigc::frontend {
@@ -23,67 +29,139 @@ using json = nlohmann::json;
 using PathStep = std::variant<std::string, size_t>;
 using JsonPath = std::vector<PathStep>;
 
-/// Finds where the value at a JSON path starts in well-formed JSON text.
+/// Appends code point `cp` to `out` as UTF-8.
+void appendUtf8(std::string &out, uint32_t cp) {
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xC0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+}
+
+/// Where each value of well-formed JSON text (nlohmann accepted it) starts,
+/// found by walking a JSON path of keys and array indices. A container is
+/// indexed the first time a path goes through it: one scan of its text
+/// records every member's key and value offsets, so locating all n members
+/// of an object costs one scan, not n. (A fresh scan per lookup made `rigc
+/// pose` quadratic in the joints: 16k joints took 12 s.) The index also
+/// keeps every occurrence of a key, for the readers' duplicate-key check.
 class JsonLocator {
 public:
   explicit JsonLocator(const std::string &text) : t_(text) {}
 
+  struct Member {
+    std::string key;       ///< decoded, as nlohmann reads it
+    size_t keyBegin = 0;   ///< the key's opening quote
+    size_t valueBegin = 0;
+  };
+
+  /// Where the value at `path` starts; npos when there is none.
   size_t find(const JsonPath &path) const {
-    size_t pos = ws(0);
-    for (const PathStep &step : path) {
-      if (pos >= t_.size())
-        return std::string::npos;
-      if (const std::string *key = std::get_if<std::string>(&step)) {
-        if (t_[pos] != '{')
-          return std::string::npos;
-        pos = ws(pos + 1);
-        size_t found = std::string::npos;
-        while (pos < t_.size() && t_[pos] == '"') {
-          size_t keyEnd = skipString(pos);
-          std::string raw = t_.substr(pos + 1, keyEnd - pos - 2);
-          pos = ws(ws(keyEnd) + 1); // past ':'
-          if (raw == *key)
-            found = pos; // keep the last, as nlohmann does for duplicate keys
-          pos = ws(skipValue(pos));
-          if (pos < t_.size() && t_[pos] == ',')
-            pos = ws(pos + 1);
-        }
-        if (found == std::string::npos)
-          return found;
-        pos = found;
-      } else {
-        size_t index = std::get<size_t>(step);
-        if (t_[pos] != '[')
-          return std::string::npos;
-        pos = ws(pos + 1);
-        for (size_t i = 0; i < index; ++i) {
-          pos = ws(skipValue(pos));
-          if (pos >= t_.size() || t_[pos] != ',')
-            return std::string::npos;
-          pos = ws(pos + 1);
-        }
-      }
-    }
-    return pos;
+    const Member *last = walk(path);
+    return last ? last->valueBegin : npos;
   }
 
-  /// Where the key of the member at `path` (ending in a key) starts: back from
-  /// the value over ':' and the quoted key.
+  /// Where the key of the member at `path` (ending in a key) starts; npos
+  /// when there is none.
   size_t findKey(const JsonPath &path) const {
-    size_t p = find(path);
-    if (p == std::string::npos || p == 0)
-      return p;
-    --p;
-    while (p > 0 && (t_[p] == ' ' || t_[p] == '\t' || t_[p] == '\n' || t_[p] == '\r' || t_[p] == ':'))
-      --p;
-    if (t_[p] != '"' || p == 0)
-      return find(path);
-    for (--p; p > 0 && !(t_[p] == '"' && t_[p - 1] != '\\'); --p) {
-    }
-    return p;
+    if (path.empty() || !std::holds_alternative<std::string>(path.back()))
+      return npos;
+    const Member *last = walk(path);
+    return last ? last->keyBegin : npos;
+  }
+
+  /// Every member of the object at `path`, in text order and duplicates
+  /// included; null when that is not an object.
+  const std::vector<Member> *members(const JsonPath &path) const {
+    size_t at = find(path);
+    const Container *c = at == npos ? nullptr : container(at);
+    return c && c->isObject ? &c->members : nullptr;
   }
 
 private:
+  static constexpr size_t npos = std::string::npos;
+
+  struct Container {
+    bool isObject = false;
+    std::vector<Member> members;                   ///< object
+    std::unordered_map<std::string, size_t> byKey; ///< object: a key's last member
+    std::vector<size_t> elements;                  ///< array: each value's start
+  };
+
+  /// The member a path ends at (for an array element or the root, a Member
+  /// with only valueBegin set, kept in scratch_); null when there is none.
+  const Member *walk(const JsonPath &path) const {
+    scratch_ = Member{};
+    scratch_.valueBegin = ws(0);
+    const Member *at = &scratch_;
+    for (const PathStep &step : path) {
+      const Container *c = container(at->valueBegin);
+      if (!c)
+        return nullptr;
+      if (const std::string *key = std::get_if<std::string>(&step)) {
+        auto it = c->isObject ? c->byKey.find(*key) : c->byKey.end();
+        if (it == c->byKey.end())
+          return nullptr;
+        at = &c->members[it->second]; // the last one, which is what nlohmann keeps
+      } else {
+        size_t index = std::get<size_t>(step);
+        if (c->isObject || index >= c->elements.size())
+          return nullptr;
+        scratch_ = Member{};
+        scratch_.valueBegin = c->elements[index];
+        at = &scratch_;
+      }
+    }
+    return at;
+  }
+
+  /// The index of the object or array starting at `pos`, built on first use;
+  /// null when no container starts there.
+  const Container *container(size_t pos) const {
+    if (pos >= t_.size() || (t_[pos] != '{' && t_[pos] != '['))
+      return nullptr;
+    auto [it, inserted] = cache_.try_emplace(pos);
+    Container &c = it->second;
+    if (!inserted)
+      return &c;
+    c.isObject = t_[pos] == '{';
+    const char close = c.isObject ? '}' : ']';
+    size_t p = ws(pos + 1);
+    while (p < t_.size() && t_[p] != close) {
+      Member m;
+      if (c.isObject) {
+        if (t_[p] != '"')
+          break;
+        size_t keyEnd = skipString(p);
+        m.key = decodeString(p, keyEnd);
+        m.keyBegin = p;
+        p = ws(ws(keyEnd) + 1); // past ':'
+      }
+      m.valueBegin = p;
+      p = ws(skipValue(p));
+      if (c.isObject) {
+        c.byKey[m.key] = c.members.size();
+        c.members.push_back(std::move(m));
+      } else {
+        c.elements.push_back(m.valueBegin);
+      }
+      if (p >= t_.size() || t_[p] != ',')
+        break;
+      p = ws(p + 1);
+    }
+    return &c;
+  }
+
   size_t ws(size_t p) const {
     while (p < t_.size() && (t_[p] == ' ' || t_[p] == '\t' || t_[p] == '\n' || t_[p] == '\r'))
       ++p;
@@ -97,6 +175,57 @@ private:
         return p + 1;
     }
     return p;
+  }
+  /// The text of the string [begin, end) (quotes included) with its escapes
+  /// decoded, as nlohmann decodes keys.
+  std::string decodeString(size_t begin, size_t end) const {
+    std::string out;
+    auto hex4 = [&](size_t at, uint32_t &value) {
+      value = 0;
+      for (size_t k = at; k < at + 4; ++k) {
+        if (k >= end)
+          return false;
+        char ch = t_[k];
+        int digit = ch >= '0' && ch <= '9'   ? ch - '0'
+                    : ch >= 'a' && ch <= 'f' ? ch - 'a' + 10
+                    : ch >= 'A' && ch <= 'F' ? ch - 'A' + 10
+                                             : -1;
+        if (digit < 0)
+          return false;
+        value = value * 16 + static_cast<uint32_t>(digit);
+      }
+      return true;
+    };
+    for (size_t p = begin + 1; p + 1 < end; ++p) {
+      if (t_[p] != '\\') {
+        out += t_[p];
+        continue;
+      }
+      char e = ++p < end ? t_[p] : '\\';
+      switch (e) {
+      case 'b': out += '\b'; break;
+      case 'f': out += '\f'; break;
+      case 'n': out += '\n'; break;
+      case 'r': out += '\r'; break;
+      case 't': out += '\t'; break;
+      case 'u': {
+        uint32_t cp = 0, low = 0;
+        if (!hex4(p + 1, cp))
+          break;
+        p += 4;
+        // A surrogate pair (nlohmann accepted the text, so a high one has its low one).
+        if (cp >= 0xD800 && cp < 0xDC00 && p + 2 < end && t_[p + 1] == '\\' &&
+            t_[p + 2] == 'u' && hex4(p + 3, low)) {
+          cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
+          p += 6;
+        }
+        appendUtf8(out, cp);
+        break;
+      }
+      default: out += e; break; // \" \\ \/
+      }
+    }
+    return out;
   }
   size_t skipValue(size_t p) const {
     if (p >= t_.size())
@@ -124,7 +253,10 @@ private:
       ++p;
     return p;
   }
+
   const std::string &t_;
+  mutable std::unordered_map<size_t, Container> cache_; ///< by the container's offset
+  mutable Member scratch_;
 };
 
 /// Parses a file's JSON, diagnosing syntax errors at their position.
@@ -132,6 +264,7 @@ struct JsonFile {
   uint32_t id = 0;
   const std::string *text = nullptr;
   json doc;
+  std::unique_ptr<JsonLocator> locator; ///< one for the file, so each container is scanned once
   SourceManager *sm = nullptr;
   DiagnosticEngine *diag = nullptr;
 
@@ -165,10 +298,11 @@ struct JsonFile {
               "invalid JSON: number '" + token + "' is out of range", static_cast<unsigned>(token.size()));
       return false;
     }
+    locator = std::make_unique<JsonLocator>(*text);
     return true;
   }
   SourceLoc at(const JsonPath &path) const {
-    size_t offset = JsonLocator(*text).find(path);
+    size_t offset = locator->find(path);
     if (offset == std::string::npos)
       offset = text->find_first_not_of(" \t\r\n");
     if (offset == std::string::npos)
@@ -176,11 +310,64 @@ struct JsonFile {
     return sm->locForOffset(id, offset);
   }
   SourceLoc atKey(const JsonPath &path) const {
-    size_t offset = JsonLocator(*text).findKey(path);
+    size_t offset = locator->findKey(path);
     return offset == std::string::npos ? at(path) : sm->locForOffset(id, offset);
   }
   void error(const JsonPath &path, const std::string &message) const {
     diag->error(at(path), message);
+  }
+  /// Reports every key the object at `path` has twice (nlohmann keeps the
+  /// last and drops the first without a word); `where` names the object in
+  /// the message. False when there is one.
+  bool noDuplicateKeys(const JsonPath &path, const std::string &where) const {
+    const std::vector<JsonLocator::Member> *members = locator->members(path);
+    if (!members)
+      return true;
+    std::unordered_map<std::string_view, size_t> first;
+    bool ok = true;
+    for (const JsonLocator::Member &m : *members) {
+      auto [it, inserted] = first.emplace(m.key, m.keyBegin);
+      if (inserted)
+        continue;
+      diag->error(sm->locForOffset(id, m.keyBegin), "duplicate key '" + m.key + "' in " + where,
+                  static_cast<unsigned>(m.key.size() + 2));
+      diag->note(sm->locForOffset(id, it->second), "'" + m.key + "' is first given here");
+      ok = false;
+    }
+    return ok;
+  }
+  /// Reads the number at `path` into `out`: it must be a JSON number that is
+  /// finite in float32, the precision the runtime computes in. False after
+  /// diagnosing.
+  bool readFloat(const json &v, const JsonPath &path, float &out) const {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) {
+      error(path, "expected a finite number");
+      return false;
+    }
+    if (!fitsFloat32(v.get<double>())) {
+      error(path, "number " + numberText(v.get<double>()) +
+                      " does not fit in float32 (the largest magnitude is 3.4028235e38)");
+      return false;
+    }
+    out = v.get<float>();
+    return true;
+  }
+  /// A number as JSON text would write it: "1e300", "0.5" (9 significant digits).
+  static std::string numberText(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    std::string text = buf;
+    // "1e+300" -> "1e300", "1e-05" -> "1e-5".
+    if (size_t e = text.find('e'); e != std::string::npos) {
+      size_t digits = e + 1;
+      if (text[digits] == '+')
+        text.erase(digits, 1);
+      else if (text[digits] == '-')
+        ++digits;
+      while (digits + 1 < text.size() && text[digits] == '0')
+        text.erase(digits, 1);
+    }
+    return text;
   }
 };
 
@@ -194,13 +381,9 @@ bool readVector3(const JsonFile &f, const json &v, const JsonPath &path, float o
     f.error(path, "expected an array of 3 numbers");
     return false;
   }
-  for (size_t i = 0; i < 3; ++i) {
-    if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) {
-      f.error(join(path, i), "expected a finite number");
+  for (size_t i = 0; i < 3; ++i)
+    if (!f.readFloat(v[i], join(path, i), out[i]))
       return false;
-    }
-    out[i] = v[i].get<float>();
-  }
   return true;
 }
 
@@ -222,7 +405,7 @@ bool readJoint(const JsonFile &f, const json &v, const JsonPath &path, RigJoint 
   joint.loc = f.at(path);
   static const std::set<std::string> known = {"name",        "parent",      "translate", "rotate",
                                               "jointOrient", "rotateOrder", "scale"};
-  bool ok = true;
+  bool ok = f.noDuplicateKeys(path, "a joint object");
   for (auto it = v.begin(); it != v.end(); ++it)
     if (!known.count(it.key())) {
       f.diag->error(f.atKey(join(path, it.key())), "unknown joint field '" + it.key() +
@@ -284,7 +467,7 @@ bool readRigDescription(const std::string &path, SourceManager &sm, DiagnosticEn
                 "\"expressions\"");
     return false;
   }
-  bool ok = true;
+  bool ok = f.noDuplicateKeys({}, "the rig description");
   static const std::set<std::string> known = {"name", "units", "joints", "animated", "expressions"};
   for (auto it = doc.begin(); it != doc.end(); ++it)
     if (!known.count(it.key())) {
@@ -300,10 +483,13 @@ bool readRigDescription(const std::string &path, SourceManager &sm, DiagnosticEn
                          "\"angle\": \"degrees\"}");
       ok = false;
     } else {
+      ok &= f.noDuplicateKeys({"units"}, "\"units\"");
       for (auto it = u.begin(); it != u.end(); ++it) {
         if (it.key() == "mayaUnitsPerEngineUnit") {
-          if (!it->is_number() || !(it->get<double>() > 0) || !std::isfinite(it->get<double>())) {
-            f.error({"units", it.key()}, "mayaUnitsPerEngineUnit must be a positive number");
+          if (!it->is_number() || !(it->get<double>() > 0) || !fitsFloat32(it->get<double>()) ||
+              !(it->get<float>() > 0)) {
+            f.error({"units", it.key()},
+                    "mayaUnitsPerEngineUnit must be a positive number in float32 range");
             ok = false;
           } else {
             out.mayaUnitsPerEngineUnit = it->get<float>();
@@ -411,7 +597,8 @@ bool readRigDescription(const std::string &path, SourceManager &sm, DiagnosticEn
 }
 
 bool readPoseFile(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
-                  std::map<std::string, Mat4> &pose, std::map<std::string, SourceLoc> &locs) {
+                  std::map<std::string, Mat4> &pose, std::map<std::string, SourceLoc> &locs,
+                  float mayaUnitsPerEngineUnit) {
   JsonFile f;
   if (!f.open(path, sm, diag))
     return false;
@@ -419,7 +606,7 @@ bool readPoseFile(const std::string &path, SourceManager &sm, DiagnosticEngine &
     f.error({}, "expected a JSON object mapping joint names to 16-number model matrices");
     return false;
   }
-  bool ok = true;
+  bool ok = f.noDuplicateKeys({}, "the pose");
   for (auto it = f.doc.begin(); it != f.doc.end(); ++it) {
     JsonPath p{it.key()};
     locs[it.key()] = f.atKey(p);
@@ -433,12 +620,17 @@ bool readPoseFile(const std::string &path, SourceManager &sm, DiagnosticEngine &
     Mat4 m{};
     bool numbers = true;
     for (size_t i = 0; i < 16 && numbers; ++i) {
-      if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) {
-        f.error(join(p, i), "expected a finite number");
-        ok = numbers = false;
-      } else {
-        m[i] = v[i].get<float>();
+      numbers = f.readFloat(v[i], join(p, i), m[i]);
+      // The job takes the translation into Maya units: that must fit too.
+      const bool translation = i >= 12 && i <= 14;
+      if (numbers && translation && !fitsFloat32(double(m[i]) * mayaUnitsPerEngineUnit)) {
+        f.error(join(p, i), "translation " + ir::formatFloat(m[i]) +
+                                " does not fit in float32 in Maya units (times "
+                                "mayaUnitsPerEngineUnit " +
+                                ir::formatFloat(mayaUnitsPerEngineUnit) + ")");
+        numbers = false;
       }
+      ok &= numbers;
     }
     if (!numbers)
       continue;

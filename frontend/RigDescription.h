@@ -50,9 +50,12 @@ bool readRigDescription(const std::string &path, SourceManager &sm, DiagnosticEn
                         RigDescription &out);
 
 /// Reads a pose file: a JSON object of joint name -> 16 numbers (row-major,
-/// row vectors, affine). Names are not checked against a skeleton here;
-/// `locs` gets each entry's position for the caller's checks.
+/// row vectors, affine), each finite in float32, and no name twice. Names are
+/// not checked against a skeleton here; `locs` gets each entry's position for
+/// the caller's checks. Translations must stay finite in float32 when the
+/// pose job scales them by `mayaUnitsPerEngineUnit`.
 bool readPoseFile(const std::string &path, SourceManager &sm, DiagnosticEngine &diag,
-                  std::map<std::string, Mat4> &pose, std::map<std::string, SourceLoc> &locs);
+                  std::map<std::string, Mat4> &pose, std::map<std::string, SourceLoc> &locs,
+                  float mayaUnitsPerEngineUnit = 1.0f);
 
 } // namespace rigc::frontend

@@ -116,7 +116,7 @@ int runPose(const PoseOptions &o) {
   if (!o.pose.empty()) {
     std::map<std::string, Mat4> pose;
     std::map<std::string, SourceLoc> locs;
-    if (!frontend::readPoseFile(o.pose, sm, diag, pose, locs))
+    if (!frontend::readPoseFile(o.pose, sm, diag, pose, locs, character.mayaUnitsPerEngineUnit()))
       return 1;
     bool ok = true;
     for (const auto &[name, loc] : locs) {

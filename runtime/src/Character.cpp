@@ -35,6 +35,7 @@
 
 #include "rigc/ThreadPool.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -101,10 +102,11 @@ std::string_view Character::jointName(uint32_t j) const {
 }
 
 uint32_t Character::findJoint(std::string_view name) const {
-  for (uint32_t j = 0; j < jointCount(); ++j)
-    if (jointName(j) == name)
-      return j;
-  return character_format::kNoIndex;
+  // A binary search of the joints sorted by name (built at load): a pose
+  // names every animated joint, and a scan per name made that quadratic.
+  auto it = std::lower_bound(byName_.begin(), byName_.end(), name,
+                             [&](uint32_t j, std::string_view n) { return jointName(j) < n; });
+  return it != byName_.end() && jointName(*it) == name ? *it : character_format::kNoIndex;
 }
 
 size_t Character::scratchFloats() const {
@@ -232,6 +234,11 @@ CharacterLoadStatus Character::load(std::span<const uint8_t> bytes, Character &o
       plugMapped[plug] = 1;
     }
   }
+  c.byName_.resize(jointCount);
+  for (uint32_t j = 0; j < jointCount; ++j)
+    c.byName_[j] = j;
+  std::sort(c.byName_.begin(), c.byName_.end(),
+            [&](uint32_t a, uint32_t b) { return c.jointName(a) < c.jointName(b); });
   c.animated_.resize(animatedCount);
   for (uint32_t k = 0; k < animatedCount; ++k) {
     const uint32_t j = readU32(bytes, kHeaderSize + size_t(jointCount) * kJointRecordSize + 4 * k);

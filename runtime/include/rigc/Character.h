@@ -143,6 +143,7 @@ private:
   std::vector<uint32_t> animated_;
   std::string names_;
   std::vector<uint32_t> nameBegin_, nameLength_;
+  std::vector<uint32_t> byName_; ///< joint indices sorted by name, for findJoint
   std::vector<Mat4> bindLocal_, bindModel_, inverseBindModel_; ///< engine units
   std::vector<OrientMatrix> orient_; ///< each joint's joint-orient rotation, built once
   std::vector<JobJoint> job_;
