@@ -83,10 +83,13 @@ std::string_view SourceManager::lineText(uint32_t fileId, uint32_t line) const {
   const Buffer &b = buffers_[fileId - 1];
   if (line > b.lineStarts.size())
     return {};
+  // The next line's start bounds this one, so a diagnostic costs nothing per
+  // byte of its line (a scan to the terminator made a million warnings on
+  // one 10 MB line quadratic: 12 minutes).
   size_t start = b.lineStarts[line - 1];
-  size_t end = start;
-  while (end < b.text.size() && b.text[end] != '\n' && b.text[end] != '\r')
-    ++end;
+  size_t end = line < b.lineStarts.size() ? b.lineStarts[line] : b.text.size();
+  while (end > start && (b.text[end - 1] == '\n' || b.text[end - 1] == '\r'))
+    --end;
   return std::string_view(b.text).substr(start, end - start);
 }
 
