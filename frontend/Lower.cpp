@@ -4,10 +4,16 @@
 // output and every visible local to the ValueId it currently holds; there are
 // no mutable variables in the IR. An output starts as its init value (a
 // `const`, emitted only where it is needed). An `if` lowers its condition,
-// then each branch on its own copy of the environment, and merges every
+// then each branch from the same starting environment, and merges every
 // variable whose two values differ with `select cond, then, else`, so an
 // output assigned on one path keeps its init value on the other. Branches
 // and blocks are scopes: locals declared there vanish at their end.
+//
+// The cost is linear in the statements: a local is found through a hash map
+// of the visible names, not a scan of the scopes, and an `if` does not copy
+// the environment. Inside a branch every assignment is journaled with the
+// value it replaced; after the branch the journal says which variables it
+// changed, and only those are restored, compared and merged.
 //
 // MEL typing is tracked per value: a literal without '.' or exponent is int;
 // int op int stays int (`1/2` is `idiv`, 0; `7 % 3` is `rem`, 1); comparisons
@@ -22,8 +28,11 @@
 #include "frontend/Frontend.h"
 #include "frontend/Parser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace rigc::frontend {
 
@@ -48,9 +57,22 @@ struct LocalVar {
   SourceLoc declLoc;
 };
 
-struct Env {
-  std::vector<ValueId> outputs; ///< kNoValue: still the init value
-  std::vector<std::vector<LocalVar>> scopes;
+/// A variable of the environment: output `slot`, or the local at `slot` of
+/// the locals stack.
+struct VarRef {
+  bool output = false;
+  uint32_t slot = 0;
+  bool operator<(const VarRef &o) const {
+    return output != o.output ? output : slot < o.slot; // outputs first, as merged
+  }
+  uint64_t key() const { return uint64_t(output) << 32 | slot; }
+};
+
+/// A variable an if-branch assigned: its value before the branch and after it.
+struct BranchChange {
+  VarRef var;
+  ValueId before = ir::kNoValue;
+  ValueId after = ir::kNoValue;
 };
 
 /// An int literal, possibly negated: `3`, `-3`, `- -3`.
@@ -101,12 +123,12 @@ public:
         f_.outputs[i].plug = expr_.outputs[i];
       f_.outputs[i].init = i < expr_.init.size() ? static_cast<float>(expr_.init[i]) : 0.0f;
     }
-    env_.outputs.assign(numOutputs, ir::kNoValue);
-    env_.scopes.emplace_back();
+    outputs_.assign(numOutputs, ir::kNoValue);
+    scopeBegin_.push_back(0);
     for (const ast::StmtPtr &s : expr_.body)
       lowerStmt(*s);
     for (size_t i = 0; i < numOutputs; ++i)
-      f_.outputs[i].value = materialize(env_.outputs[i], i);
+      f_.outputs[i].value = materialize(outputs_[i], i);
     return ok_;
   }
 
@@ -115,10 +137,24 @@ private:
   DiagnosticEngine &diag_;
   ir::Function &f_;
   ir::FunctionBuilder b_;
-  Env env_;
   bool ok_ = true;
-  /// Locals that went out of scope, for a note when they are used later.
-  std::vector<LocalVar> expired_;
+
+  // The environment.
+  std::vector<ValueId> outputs_;  ///< kNoValue: still the init value
+  std::vector<LocalVar> locals_;  ///< visible locals, outer scopes first, in declaration order
+  std::vector<size_t> scopeBegin_; ///< where each open scope's locals begin in locals_
+  /// Each visible name's slots in locals_, innermost last.
+  std::unordered_map<std::string, std::vector<uint32_t>> visible_;
+  /// Assignments made inside if-branches, with the value each replaced.
+  struct Assignment {
+    VarRef var;
+    ValueId before;
+  };
+  std::vector<Assignment> journal_;
+  unsigned branchDepth_ = 0; ///< if-branches being lowered; 0: nothing to journal
+  /// Where each name that went out of scope was last declared, for a note
+  /// when it is used later.
+  std::unordered_map<std::string, SourceLoc> expired_;
 
   void error(SourceLoc loc, const std::string &message, unsigned length = 1) {
     ok_ = false;
@@ -151,18 +187,32 @@ private:
     return b_.constant(f_.outputs[output].init, expr_.loc);
   }
 
-  LocalVar *findLocal(const std::string &name) {
-    for (auto scope = env_.scopes.rbegin(); scope != env_.scopes.rend(); ++scope)
-      for (LocalVar &var : *scope)
-        if (var.name == name)
-          return &var;
-    return nullptr;
+  /// The innermost visible local called `name`, as a slot of locals_; -1 if none.
+  int64_t findLocal(const std::string &name) const {
+    auto it = visible_.find(name);
+    return it == visible_.end() || it->second.empty() ? int64_t(-1) : int64_t(it->second.back());
   }
 
+  ValueId &cell(VarRef v) { return v.output ? outputs_[v.slot] : locals_[v.slot].value; }
+
+  /// Every assignment goes through here, so an enclosing if-branch can undo it.
+  void assign(VarRef v, ValueId value) {
+    ValueId &c = cell(v);
+    if (branchDepth_ > 0 && c != value)
+      journal_.push_back({v, c});
+    c = value;
+  }
+
+  void pushScope() { scopeBegin_.push_back(locals_.size()); }
+
   void popScope() {
-    for (LocalVar &var : env_.scopes.back())
-      expired_.push_back(var);
-    env_.scopes.pop_back();
+    for (size_t slot = scopeBegin_.back(); slot < locals_.size(); ++slot) {
+      const LocalVar &var = locals_[slot];
+      visible_[var.name].pop_back();
+      expired_.insert_or_assign(var.name, var.declLoc);
+    }
+    locals_.resize(scopeBegin_.back());
+    scopeBegin_.pop_back();
   }
 
   /// A value converted to the type of the variable it is stored in.
@@ -173,7 +223,8 @@ private:
   }
 
   void declare(const std::string &name, ast::LocalType type, ValueId value, SourceLoc loc) {
-    env_.scopes.back().push_back(LocalVar{name, type, value, loc});
+    visible_[name].push_back(static_cast<uint32_t>(locals_.size()));
+    locals_.push_back(LocalVar{name, type, value, loc});
   }
 
   void lowerStmt(const Stmt &s) {
@@ -181,7 +232,7 @@ private:
     case Stmt::Kind::Empty:
       return;
     case Stmt::Kind::Block:
-      env_.scopes.emplace_back();
+      pushScope();
       for (const ast::StmtPtr &child : s.body)
         lowerStmt(*child);
       popScope();
@@ -209,9 +260,9 @@ private:
       init.isInt = s.declType == ast::LocalType::Int;
     }
     ValueId value = convert(init, s.declType, s.loc);
-    for (LocalVar &var : env_.scopes.back()) {
-      if (var.name != s.targetName)
-        continue;
+    int64_t slot = findLocal(s.targetName);
+    if (slot >= 0 && size_t(slot) >= scopeBegin_.back()) { // declared in this scope already
+      const LocalVar &var = locals_[slot];
       if (var.type != s.declType) {
         error(s.targetLoc, "'" + s.targetName + "' is redeclared with a different type",
               s.targetLength);
@@ -220,7 +271,7 @@ private:
         diag_.warning(s.targetLoc, "redeclaration of '" + s.targetName + "'; this is an "
                                    "assignment to the existing variable", s.targetLength);
       }
-      var.value = value;
+      assign(VarRef{false, static_cast<uint32_t>(slot)}, value);
       return;
     }
     declare(s.targetName, s.declType, value, s.targetLoc);
@@ -230,15 +281,15 @@ private:
     Typed v = lowerExpr(*s.value);
     switch (s.target) {
     case Stmt::Target::Output:
-      env_.outputs[s.outputIndex] = v.id;
+      assign(VarRef{true, s.outputIndex}, v.id);
       return;
     case Stmt::Target::Plug:
       error(s.targetLoc, "plug '" + s.targetName + "' was not resolved to an output",
             s.targetLength);
       return;
     case Stmt::Target::Local:
-      if (LocalVar *var = findLocal(s.targetName)) {
-        var->value = convert(v, var->type, s.loc);
+      if (int64_t slot = findLocal(s.targetName); slot >= 0) {
+        assign(VarRef{false, static_cast<uint32_t>(slot)}, convert(v, locals_[slot].type, s.loc));
         return;
       }
       // MEL declares a variable on its first assignment, with the type of
@@ -251,31 +302,77 @@ private:
 
   void lowerIf(const Stmt &s) {
     Typed cond = lowerExpr(*s.cond);
-    Env before = env_;
-    env_.scopes.emplace_back();
-    lowerStmt(*s.then);
-    popScope();
-    Env thenEnv = std::move(env_);
-    env_ = std::move(before);
+    const size_t mark = journal_.size(), outerLocals = locals_.size();
+    ++branchDepth_;
+    lowerBranch(*s.then);
+    std::vector<BranchChange> thenChanges = rewind(mark, outerLocals);
+    std::vector<BranchChange> elseChanges;
     if (s.otherwise) {
-      env_.scopes.emplace_back();
-      lowerStmt(*s.otherwise);
-      popScope();
+      lowerBranch(*s.otherwise);
+      elseChanges = rewind(mark, outerLocals);
     }
-    for (size_t i = 0; i < env_.outputs.size(); ++i) {
-      if (thenEnv.outputs[i] == env_.outputs[i])
+    --branchDepth_;
+    mergeBranches(cond.id, s.loc, thenChanges, elseChanges);
+  }
+
+  void lowerBranch(const Stmt &branch) {
+    pushScope();
+    lowerStmt(branch);
+    popScope();
+  }
+
+  /// The outer variables (outputs, and the first `outerLocals` locals) that
+  /// were assigned since journal entry `mark`, each once, with its value now;
+  /// restores each to its value at the mark and drops the entries.
+  std::vector<BranchChange> rewind(size_t mark, size_t outerLocals) {
+    std::vector<BranchChange> changes;
+    std::unordered_set<uint64_t> seen;
+    for (size_t k = mark; k < journal_.size(); ++k) {
+      const Assignment &a = journal_[k];
+      if (!a.var.output && a.var.slot >= outerLocals)
+        continue; // a local of the branch, gone with its scope
+      if (seen.insert(a.var.key()).second)
+        changes.push_back({a.var, a.before, cell(a.var)}); // the first entry has the old value
+    }
+    for (const BranchChange &c : changes)
+      cell(c.var) = c.before;
+    journal_.resize(mark);
+    return changes;
+  }
+
+  /// After both branches: every variable whose two values differ becomes
+  /// `select cond, then, else` (outputs in index order, then locals in
+  /// declaration order).
+  void mergeBranches(ValueId cond, SourceLoc loc, std::vector<BranchChange> &thenChanges,
+                     const std::vector<BranchChange> &elseChanges) {
+    std::unordered_map<uint64_t, size_t> byVar;
+    for (size_t k = 0; k < thenChanges.size(); ++k)
+      byVar.emplace(thenChanges[k].var.key(), k);
+    // Each changed variable with its then- and else-values.
+    struct Merge {
+      VarRef var;
+      ValueId before, thenValue, elseValue;
+    };
+    std::vector<Merge> merges;
+    for (const BranchChange &c : thenChanges)
+      merges.push_back({c.var, c.before, c.after, c.before});
+    for (const BranchChange &c : elseChanges) {
+      auto it = byVar.find(c.var.key());
+      if (it != byVar.end())
+        merges[it->second].elseValue = c.after;
+      else
+        merges.push_back({c.var, c.before, c.before, c.after});
+    }
+    std::sort(merges.begin(), merges.end(),
+              [](const Merge &a, const Merge &b) { return a.var < b.var; });
+    for (const Merge &m : merges) {
+      if (m.thenValue == m.elseValue) {
+        assign(m.var, m.thenValue);
         continue;
-      ValueId a = materialize(thenEnv.outputs[i], i);
-      ValueId b = materialize(env_.outputs[i], i);
-      env_.outputs[i] = b_.op(Op::Select, {cond.id, a, b}, s.loc);
-    }
-    for (size_t scope = 0; scope < env_.scopes.size(); ++scope) {
-      for (size_t i = 0; i < env_.scopes[scope].size(); ++i) {
-        ValueId a = thenEnv.scopes[scope][i].value;
-        ValueId &b = env_.scopes[scope][i].value;
-        if (a != b)
-          b = b_.op(Op::Select, {cond.id, a, b}, s.loc);
       }
+      ValueId a = m.var.output ? materialize(m.thenValue, m.var.slot) : m.thenValue;
+      ValueId b = m.var.output ? materialize(m.elseValue, m.var.slot) : m.elseValue;
+      assign(m.var, b_.op(Op::Select, {cond, a, b}, loc));
     }
   }
 
@@ -317,16 +414,12 @@ private:
   }
 
   Typed lowerLocal(const Expr &e) {
-    if (LocalVar *var = findLocal(e.name))
-      return Typed{var->value, var->type == ast::LocalType::Int};
+    if (int64_t slot = findLocal(e.name); slot >= 0)
+      return Typed{locals_[slot].value, locals_[slot].type == ast::LocalType::Int};
     error(e.loc, "use of undeclared local '" + e.name + "'", e.length);
-    for (auto it = expired_.rbegin(); it != expired_.rend(); ++it) {
-      if (it->name == e.name) {
-        diag_.note(it->declLoc, "'" + e.name + "' was declared in an inner block here and is "
-                                "not visible after it");
-        break;
-      }
-    }
+    if (auto it = expired_.find(e.name); it != expired_.end())
+      diag_.note(it->second, "'" + e.name + "' was declared in an inner block here and is "
+                             "not visible after it");
     return makeConst(0, false, e.loc);
   }
 

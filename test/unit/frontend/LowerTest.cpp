@@ -94,6 +94,32 @@ TEST(Lower, UnchangedVariablesAreNotSelected) {
   EXPECT_EQ(ir::interpret(f, std::vector<float>{0}).at(0), 6.0f);
 }
 
+// If-conversion undoes each branch from its journal of assignments: the else branch must start
+// from the values before the if, a local declared in a branch (or shadowing an outer one) must
+// not leak into the merge, and a nested if's merge is itself an assignment the outer if merges.
+// Expected values worked by hand for each input.
+TEST(Lower, BranchesStartFromTheStateBeforeTheIf) {
+  std::string text =
+      "float $a = 1; float $b = 10; "
+      "if (.I[0] > 0) { $a = $a + 1; float $b = 100; $a = $a + $b; "  // then: $a = 102; this $b
+      "  if (.I[1] > 0) { $b = $b + 5; } else { $a = 0; } }"             // is the block's (105), or $a = 0
+      "else { $b = $a * 3; }"                                          // else sees $a == 1: $b = 3
+      ".O[0] = $a; .O[1] = $b;";
+  auto run = [&](float x, float y) {
+    return std::make_pair(evalText(text, {x, y}, 0), evalText(text, {x, y}, 1));
+  };
+  EXPECT_EQ(run(1, 1), std::make_pair(102.0f, 10.0f));
+  EXPECT_EQ(run(1, -1), std::make_pair(0.0f, 10.0f));
+  EXPECT_EQ(run(-1, 1), std::make_pair(1.0f, 3.0f));
+  // Only the variables a branch assigns are merged: $c is never selected.
+  ir::Function f;
+  ASSERT_TRUE(compile("float $c = .I[0]; float $d = 0; if (.I[1]) $d = 1; .O[0] = $c + $d;", f));
+  EXPECT_EQ(count(f, ir::Op::Select), 1u);
+  // A local redeclared in the branch's own block is an assignment to the branch's local.
+  EXPECT_EQ(evalText("float $x = 2; if (.I[0]) { float $x = 5; float $x = 6; .O[1] = $x; } .O[0] = $x;",
+                     {1}, 0), 2.0f);
+}
+
 TEST(Lower, ElseIfChainsAndNesting) {
   std::string text = "if (.I[0] < 0) .O[0] = -1; else if (.I[0] == 0) .O[0] = 0; "
                      "else { if (.I[0] > 10) { .O[0] = 10; } else .O[0] = 1; }";
