@@ -2,15 +2,15 @@
 #include "backend/DotEmitter.h"
 
 #include "backend/CppEmitter.h"
-#include "backend/SlideForm.h"
 #include "ir/Printer.h"
 #include "ir/Rig.h"
 #include "ir/Verifier.h"
 
-#include <cstring>
+#include <bit>
 #include <map>
 #include <ostream>
 #include <sstream>
+#include <unordered_map>
 
 namespace rigc::backend {
 
@@ -36,23 +36,69 @@ std::string quoted(std::string_view text) {
   return out + "\"";
 }
 
-void writeTree(const ir::Function &f, unsigned output, const std::vector<TreeNode> &nodes,
-               const std::string &prefix, std::ostream &os) {
-  std::vector<float> constants = treeConstants(f, nodes);
+/// The values the outputs of `f` reach, each once, in the order a prefix
+/// walk (output 0's tree, operator before operands, operands left to right,
+/// then output 1's, ...) first meets them, and the operand edges in the order
+/// that walk follows them: an edge to a value met before points at its one
+/// node instead of a copy. For one output with no shared value this is the
+/// unfolded prefix walk the slides draw; shared values keep it linear in the
+/// function, where unfolding doubles with every `if` on one local.
+struct DrawnFunction {
+  std::vector<ir::ValueId> nodes;              ///< node k draws value nodes[k]
+  std::vector<std::pair<size_t, size_t>> edges; ///< (user node, operand node)
+  std::vector<size_t> outputNode;              ///< the node of output k's value
+};
+
+DrawnFunction drawnFunction(const ir::Function &f) {
+  DrawnFunction d;
+  std::unordered_map<ir::ValueId, size_t> nodeOf;
+  struct Visit {
+    ir::ValueId value;
+    size_t user; ///< the node whose operand this is; ~0 for an output
+  };
+  std::vector<Visit> pending;
+  for (const ir::OutputDecl &o : f.outputs) {
+    pending.push_back({o.value, ~size_t(0)});
+    while (!pending.empty()) {
+      Visit v = pending.back();
+      pending.pop_back();
+      auto [it, first] = nodeOf.emplace(v.value, d.nodes.size());
+      if (first)
+        d.nodes.push_back(v.value);
+      if (v.user != ~size_t(0))
+        d.edges.push_back({v.user, it->second});
+      if (!first)
+        continue;
+      const std::vector<ir::ValueId> &operands = f.body[v.value].operands;
+      for (size_t k = operands.size(); k-- > 0;) // reversed: the first operand is visited first
+        pending.push_back({operands[k], it->second});
+    }
+    d.outputNode.push_back(nodeOf.at(o.value));
+  }
+  return d;
+}
+
+void writeFunction(const ir::Function &f, const std::string &prefix, std::ostream &os) {
+  DrawnFunction d = drawnFunction(f);
+  // `.c[k]` numbers constants by first appearance, deduplicated by bits, as
+  // the bytecode's constant table does for output 0 (the unfolded walk meets
+  // no constant for the first time inside a repeated subtree, so the order is
+  // the same; later outputs continue the numbering).
+  std::unordered_map<uint32_t, size_t> constantIndex;
   os << "  subgraph cluster_" << prefix << " {\n"
-     << "    label=" << quoted("@" + f.name + " .o[" + std::to_string(output) + "]") << ";\n"
-     << "    " << prefix << "out [shape=house, label=" << quoted(outputPlugName(f, output))
-     << "];\n";
-  for (size_t k = 0; k < nodes.size(); ++k) {
-    const ir::Instr &in = f.body[nodes[k].value];
+     << "    label=" << quoted("@" + f.name) << ";\n";
+  for (unsigned o = 0; o < f.outputs.size(); ++o)
+    os << "    " << prefix << "out" << o << " [shape=house, label="
+       << quoted(outputPlugName(f, o) + "\n.o[" + std::to_string(o) + "]") << "];\n";
+  for (size_t k = 0; k < d.nodes.size(); ++k) {
+    const ir::Instr &in = f.body[d.nodes[k]];
     os << "    " << prefix << "n" << k << " [";
     if (in.op == ir::Op::Input) {
       os << "shape=box, label="
          << quoted(inputPlugName(f, in.index) + "\n.i[" + std::to_string(in.index) + "]");
     } else if (in.op == ir::Op::Const) {
-      size_t c = 0;
-      while (std::memcmp(&constants[c], &in.imm, sizeof(float)) != 0)
-        ++c;
+      size_t c = constantIndex.emplace(std::bit_cast<uint32_t>(in.imm), constantIndex.size())
+                     .first->second;
       os << "shape=plaintext, label="
          << quoted(ir::formatFloat(in.imm) + "\n.c[" + std::to_string(c) + "]");
     } else {
@@ -60,9 +106,10 @@ void writeTree(const ir::Function &f, unsigned output, const std::vector<TreeNod
     }
     os << "];\n";
   }
-  os << "    " << prefix << "out -> " << prefix << "n0;\n";
-  for (size_t k = 1; k < nodes.size(); ++k)
-    os << "    " << prefix << "n" << nodes[k].parent << " -> " << prefix << "n" << k << ";\n";
+  for (unsigned o = 0; o < f.outputs.size(); ++o)
+    os << "    " << prefix << "out" << o << " -> " << prefix << "n" << d.outputNode[o] << ";\n";
+  for (const auto &[user, operand] : d.edges)
+    os << "    " << prefix << "n" << user << " -> " << prefix << "n" << operand << ";\n";
   os << "  }\n";
 }
 
@@ -109,20 +156,19 @@ bool emitDot(const ir::Module &m, std::ostream &os, DiagnosticEngine &diag,
   // Built in memory, so an error in a later tree leaves the stream untouched.
   std::ostringstream body;
   if (options.trees) {
-    unsigned tree = 0;
+    unsigned drawn = 0; // clusters are numbered in dependency order
     for (size_t index : order) {
       const ir::Function &f = m.functions[index];
-      for (unsigned o = 0; o < f.outputs.size(); ++o, ++tree) {
-        std::vector<TreeNode> nodes;
-        std::string error;
-        if (!unfoldOutputTree(f, o, nodes, error)) {
+      for (unsigned o = 0; o < f.outputs.size(); ++o) {
+        ir::ValueId root = f.outputs[o].value;
+        if (root == ir::kNoValue || root >= f.body.size()) {
           diag.error(f.loc, "cannot draw output " + std::to_string(o) + " of '@" + f.name +
-                                "': " + error);
+                                "': it has no value");
           ok = false;
-          continue;
         }
-        writeTree(f, o, nodes, "t" + std::to_string(tree), body);
       }
+      if (ok && !f.outputs.empty())
+        writeFunction(f, "t" + std::to_string(drawn++), body);
     }
   }
   if (!ok)

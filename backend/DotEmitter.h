@@ -1,11 +1,15 @@
 //===- DotEmitter.h - Graphviz drawings of a rig --------------------------===//
 //
 // `rigc compile --emit=dot` writes one `digraph` with
-//  - a cluster per expression tree (one per output), drawn as the talk's
-//    slides draw them: the output plug on top, operation nodes by mnemonic,
-//    operands left to right (`ordering=out`), inputs as boxes labelled with
-//    their plug and `.i[n]`, constants as plain numbers with their `.c[k]`;
-//    shared values are unfolded, as in the bytecode;
+//  - a cluster per expression (IR function) with its output trees, drawn as
+//    the talk's slides draw them: each output plug (with its `.o[k]`) on top,
+//    operation nodes by mnemonic, operands left to right (`ordering=out`),
+//    inputs as boxes labelled with their plug and `.i[n]`, constants as plain
+//    numbers with their `.c[k]`;
+//    a value used more than once, by one output tree or by several, is drawn
+//    once, with an edge from each use (the bytecode repeats it; drawing it so
+//    would double the picture with every `if` on a local), so the drawing is
+//    linear in the IR;
 //  - a cluster "dependencies": every plug (ellipse) and every expression
 //    (box, numbered in dependency order), with an edge from each plug an
 //    expression reads to it and from it to each plug it writes, so a chain
@@ -31,8 +35,7 @@ struct DotOptions {
 };
 
 /// Writes the digraph. Returns false after reporting through `diag` (a
-/// dependency cycle, malformed IR, a tree over backend::kMaxTreeNodes nodes);
-/// nothing is written then.
+/// dependency cycle, malformed IR); nothing is written then.
 bool emitDot(const ir::Module &m, std::ostream &os, DiagnosticEngine &diag,
              const DotOptions &options = {});
 

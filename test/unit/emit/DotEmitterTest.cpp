@@ -123,7 +123,7 @@ TEST(DotEmitter, ExampleATreeAsTheSlidesDrawIt) {
   // 4 madd + 4 inputs + 5 constants + the output node; one edge into each but the output.
   EXPECT_EQ(g.labels.size(), 14u);
   EXPECT_EQ(g.edges.size(), 13u);
-  std::string out = findNode(g, "RightShoulderTop_AUTO.translateX");
+  std::string out = findNode(g, "RightShoulderTop_AUTO.translateX\n.o[0]");
   ASSERT_FALSE(out.empty());
   std::vector<std::string> top = children(g, out);
   ASSERT_EQ(top.size(), 1u);
@@ -136,16 +136,83 @@ TEST(DotEmitter, ExampleATreeAsTheSlidesDrawIt) {
   EXPECT_EQ(g.labels[operands[2]], "madd");
 }
 
-TEST(DotEmitter, SharedValuesAreUnfolded) {
+TEST(DotEmitter, SharedValuesAreDrawnOnce) {
   ir::Module m;
   m.functions.push_back(emittest::seedExampleC());
   Graph g = readDot(emitText(m, {true, false, "C"}));
-  // select(cmpgte(i0, 25), madd(sub(i0, 25), 0.25, mul(i1, k)), mul(i1, k)): two mul nodes.
+  // select(cmpgte(i0, 25), madd(sub(i0, 25), 0.25, mul(i1, k)), mul(i1, k)): the IR has one
+  // mul, one i0 and one 25, so the drawing has one node each, with an edge from every use.
   int muls = 0;
+  std::string mul;
   for (const auto &[name, label] : g.labels)
-    muls += label == "mul";
-  EXPECT_EQ(muls, 2);
-  EXPECT_EQ(g.labels.size(), 16u);  // 15 tree nodes + output
+    if (label == "mul")
+      ++muls, mul = name;
+  EXPECT_EQ(muls, 1);
+  int usesOfMul = 0;
+  for (const auto &[from, to] : g.edges)
+    usesOfMul += to == mul;
+  EXPECT_EQ(usesOfMul, 2);  // the madd and the select
+  // The 10 values of the function (i0 i1 25 k mul sub 0.25 madd cmpgte select) + the output;
+  // edges: out->select, select->3, cmpgte->2, madd->3, sub->2, mul->2 (counted by hand).
+  EXPECT_EQ(g.labels.size(), 11u);
+  EXPECT_EQ(g.edges.size(), 13u);
+  std::string select = children(g, findNode(g, "Knee_AUTO.rotateX\n.o[0]"))[0];
+  std::vector<std::string> arms = children(g, select);
+  ASSERT_EQ(arms.size(), 3u);
+  EXPECT_EQ(g.labels[arms[0]], "cmpgte");
+  EXPECT_EQ(g.labels[arms[1]], "madd");
+  EXPECT_EQ(arms[2], mul);
+}
+
+// Sixteen sequential ifs on one local, `$x = c ? $x + 1 : $x * 2`, share $x between both arms
+// at every level: unfolded, the tree has over 2^16 nodes (the 50 MB drawing of issue 14); drawn
+// as the IR it has five nodes per level.
+TEST(DotEmitter, SequentialIfsOnOneLocalStayLinear) {
+  ir::Function f;
+  f.name = "ifs";
+  f.inputs = {{"A.tx"}, {"A.ty"}};
+  ir::FunctionBuilder b(f);
+  ir::ValueId x = b.input(0), y = b.input(1);
+  for (int level = 0; level < 16; ++level) {
+    ir::ValueId cond = b.op(ir::Op::CmpGt, {y, b.constant(float(level))});
+    ir::ValueId plus = b.op(ir::Op::Add, {x, b.constant(1.0f)});
+    ir::ValueId times = b.op(ir::Op::Mul, {x, b.constant(2.0f)});
+    x = b.op(ir::Op::Select, {cond, plus, times});
+  }
+  f.outputs = {{"B.ty", 0.0f, x}};
+  ir::Module m;
+  m.functions.push_back(f);
+  std::string text = emitText(m, {true, false, "ifs"});
+  Graph g = readDot(text);
+  // Per level seven values (cmpgt, its constant, add, 1, mul, 2, select: each level builds its
+  // own constants), plus the two inputs and the output node.
+  EXPECT_EQ(g.labels.size(), 16u * 7 + 2 + 1);
+  EXPECT_LT(text.size(), 16000u);
+}
+
+// Two outputs computed from one value: one cluster for the expression, a house per output, and
+// the shared mul drawn once with an edge from each output's tree.
+TEST(DotEmitter, OutputsOfOneExpressionShareOneDrawing) {
+  ir::Function f;
+  f.name = "pair";
+  f.inputs = {{"A.tx"}};
+  ir::FunctionBuilder b(f);
+  ir::ValueId shared = b.op(ir::Op::Mul, {b.input(0), b.constant(2.0f)});
+  ir::ValueId first = b.op(ir::Op::Add, {shared, b.constant(1.0f)});
+  f.outputs = {{"B.tx", 0.0f, first}, {"B.ty", 0.0f, shared}};
+  ir::Module m;
+  m.functions.push_back(f);
+  Graph g = readDot(emitText(m, {true, false, "pair"}));
+  ASSERT_EQ(g.clusters, (std::vector<std::string>{"cluster_t0"}));
+  // add, mul, input, 2, 1 and the two houses.
+  EXPECT_EQ(g.labels.size(), 7u);
+  std::string tx = findNode(g, "B.tx\n.o[0]"), ty = findNode(g, "B.ty\n.o[1]");
+  ASSERT_FALSE(tx.empty());
+  ASSERT_FALSE(ty.empty());
+  std::string add = children(g, tx)[0], mul = children(g, ty)[0];
+  EXPECT_EQ(g.labels[add], "add");
+  EXPECT_EQ(g.labels[mul], "mul");
+  EXPECT_EQ(children(g, add)[0], mul);
 }
 
 TEST(DotEmitter, DependencyGraphConnectsWritersAndReaders) {
@@ -193,7 +260,7 @@ TEST(DotEmitter, LabelsAreEscaped) {
   std::string text = emitText(m);
   Graph g = readDot(text);
   EXPECT_FALSE(findNode(g, "we\"ird\\l.plug").empty()) << text;
-  EXPECT_FALSE(findNode(g, "out}\n.x").empty()) << text;
+  EXPECT_FALSE(findNode(g, "out}\n.x\n.o[0]").empty()) << text;
 }
 
 TEST(DotEmitter, RefusesMalformedIR) {
