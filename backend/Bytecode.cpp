@@ -121,52 +121,55 @@ private:
   std::vector<uint32_t> constantBits_;
 };
 
-/// Checks the IR the walk relies on and measures the tree below `root`:
-/// nodes (leaves counted once) and depth, as the encoding will have them.
-bool measure(const ir::Function &f, ir::ValueId root, uint64_t &nodes, unsigned &depth,
-             std::string &error) {
-  std::vector<uint64_t> size(root + 1, 0);
-  std::vector<unsigned> height(root + 1, 0);
+} // namespace
+
+/// Checks the IR the walk relies on and measures each value's tree as the
+/// encoding will have it: nodes (leaves counted once, saturated) and depth.
+/// Values are measured in body order, once for all the function's outputs
+/// and only as far as the latest output needs: measuring up to each root
+/// again made a function with n outputs cost n times its body.
+bool FunctionEncoder::measureUpTo(ir::ValueId root, std::string &error) {
   constexpr uint64_t kSaturate = uint64_t(1) << 40;
-  for (ir::ValueId v = 0; v <= root; ++v) {
-    const ir::Instr &in = f.at(v);
-    if (unsigned(in.op) >= ir::kNumOps || in.operands.size() != ir::arity(in.op)) {
-      error = "%" + std::to_string(v) + " is malformed (unknown op or wrong operand count)";
+  if (!malformed_.empty() && root >= malformedAt_) {
+    error = malformed_;
+    return false;
+  }
+  for (ir::ValueId v = static_cast<ir::ValueId>(size_.size()); v <= root; ++v) {
+    const ir::Instr &in = f_.at(v);
+    if (unsigned(in.op) >= ir::kNumOps || in.operands.size() != ir::arity(in.op))
+      malformed_ = "%" + std::to_string(v) + " is malformed (unknown op or wrong operand count)";
+    for (ir::ValueId o : in.operands)
+      if (malformed_.empty() && o >= v)
+        malformed_ = "%" + std::to_string(v) + " uses %" + std::to_string(o) + ", not an earlier value";
+    if (!malformed_.empty()) {
+      malformedAt_ = v;
+      error = malformed_;
       return false;
     }
-    for (ir::ValueId o : in.operands)
-      if (o >= v) {
-        error = "%" + std::to_string(v) + " uses %" + std::to_string(o) + ", not an earlier value";
-        return false;
-      }
     // A select absorbs a comparison condition: its operands are the comparison's two
     // plus then/else, and the comparison node itself disappears.
     uint64_t s = 1;
     unsigned h = 0;
     auto addChild = [&](ir::ValueId c) {
-      s = std::min(kSaturate, s + size[c]);
-      h = std::max(h, height[c]);
+      s = std::min(kSaturate, s + size_[c]);
+      h = std::max(h, height_[c]);
     };
-    if (in.op == ir::Op::Select && fusesIntoSelect(f, in.operands[0])) {
-      const ir::Instr &cmp = f.at(in.operands[0]);
+    if (in.op == ir::Op::Select && fusesIntoSelect(f_, in.operands[0])) {
+      const ir::Instr &cmp = f_.at(in.operands[0]);
       for (ir::ValueId c : {cmp.operands[0], cmp.operands[1], in.operands[1], in.operands[2]})
         addChild(c);
     } else {
       for (ir::ValueId c : in.operands)
         addChild(c);
     }
-    size[v] = s;
-    height[v] = h + 1;
+    size_.push_back(s);
+    height_.push_back(h + 1);
   }
-  nodes = size[root];
-  depth = height[root];
   return true;
 }
 
-} // namespace
-
-bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression &out,
-                  std::string &error) {
+bool FunctionEncoder::encode(unsigned outputIndex, EncodedExpression &out, std::string &error) {
+  const ir::Function &f = f_;
   out = EncodedExpression();
   // Built only for an error: the success path makes no message strings.
   auto where = [&f] { return "expression '@" + f.name + "'"; };
@@ -184,12 +187,12 @@ bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression
             std::to_string(format::kMaxLeafIndex) + " fit in one expression";
     return false;
   }
-  uint64_t nodes = 0;
-  unsigned depth = 0;
-  if (!measure(f, o.value, nodes, depth, error)) {
+  if (!measureUpTo(o.value, error)) {
     error = where() + ": " + error;
     return false;
   }
+  const uint64_t nodes = size_[o.value];
+  const unsigned depth = height_[o.value];
   if (nodes > format::kMaxCodeLength) {
     error = where() + ": output " + std::to_string(outputIndex) + " unfolds to " +
             std::to_string(nodes) + " nodes; at most " + std::to_string(format::kMaxCodeLength) +
@@ -221,6 +224,11 @@ bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression
     return false;
   }
   return true;
+}
+
+bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression &out,
+                  std::string &error) {
+  return FunctionEncoder(f).encode(outputIndex, out, error);
 }
 
 } // namespace rigc::backend

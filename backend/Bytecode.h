@@ -29,8 +29,29 @@ struct EncodedExpression {
   std::vector<uint8_t> code;            ///< prefix-order node bytes
 };
 
-/// Encodes output `outputIndex` of `f`. Returns false and sets `error` when the
-/// tree cannot be encoded (it names the limit that was hit).
+/// Encodes the outputs of one function. The size and depth of every value's
+/// tree are measured once for all of them (in body order, as far as the
+/// outputs asked so far need), so encoding all n outputs costs the body once
+/// plus the code written, not n times the body.
+class FunctionEncoder {
+public:
+  explicit FunctionEncoder(const ir::Function &f) : f_(f) {}
+  /// Encodes output `outputIndex`. Returns false and sets `error` when the
+  /// tree cannot be encoded (it names the limit that was hit).
+  bool encode(unsigned outputIndex, EncodedExpression &out, std::string &error);
+
+private:
+  bool measureUpTo(ir::ValueId root, std::string &error);
+
+  const ir::Function &f_;
+  std::vector<uint64_t> size_;  ///< nodes of each measured value's tree, saturated
+  std::vector<unsigned> height_; ///< and its depth
+  std::string malformed_;       ///< why value malformedAt_ cannot be encoded
+  ir::ValueId malformedAt_ = 0;
+};
+
+/// Encodes output `outputIndex` of `f` (one FunctionEncoder::encode). Returns
+/// false and sets `error` when the tree cannot be encoded.
 bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression &out,
                   std::string &error);
 

@@ -88,11 +88,13 @@ bool emitJson(const ir::Module &m, std::ostream &os, DiagnosticEngine &diag,
   size_t instructions = 0, constants = 0, bytes = 0, maxCodeLength = 0;
   for (size_t index : order) {
     const ir::Function &f = m.functions[index];
+    FunctionEncoder encoder(f);
     for (unsigned o = 0; o < f.outputs.size(); ++o) {
       std::vector<TreeNode> nodes;
       EncodedExpression encoded;
       std::string error;
-      if (!unfoldOutputTree(f, o, nodes, error) || !encodeOutput(f, o, encoded, error)) {
+      // Encoded first: a tree that fits the bytecode is small enough to unfold.
+      if (!encoder.encode(o, encoded, error) || !unfoldOutputTree(f, o, nodes, error)) {
         diag.error(f.loc, "cannot emit JSON for output " + std::to_string(o) + " of '@" + f.name +
                               "': " + error);
         ok = false;
@@ -116,7 +118,10 @@ bool emitJson(const ir::Module &m, std::ostream &os, DiagnosticEngine &diag,
       Json record;
       record["expression"] = f.name;
       record["outputIndex"] = o;
-      record["source"] = f.source;
+      // The text once per expression, in its first record: repeated in every
+      // output's record it made the JSON of n outputs n times the source.
+      if (o == 0)
+        record["source"] = f.source;
       record["output"] = f.outputs[o].plug;
       Json inputs = Json::array();
       for (const ir::InputDecl &in : f.inputs)

@@ -17,6 +17,9 @@
 //    "totals": {"expressions": 1, "instructions": 4, "constants": 5, "bytes": 13,
 //               "averageCodeLength": 13.0, "maxCodeLength": 13}}
 //
+// "source" is in the record of each expression's first output only (the
+// records of its other outputs follow it without the key), so the JSON stays
+// linear in the rig however many outputs an expression has.
 // Keys are written in that fixed order, one per line, with arrays of numbers
 // or strings kept on one line. Numbers are the shortest decimals that
 // read back as the same float32; a non-finite constant is the string "inf",

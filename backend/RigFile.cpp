@@ -30,10 +30,11 @@ bool encodeRig(const ir::Module &m, std::vector<EncodedExpression> &records,
   bool ok = true;
   for (size_t fi : order) {
     const ir::Function &f = m.functions[fi];
+    FunctionEncoder encoder(f);
     for (unsigned k = 0; k < f.outputs.size(); ++k) {
       EncodedExpression e;
       std::string error;
-      if (!encodeOutput(f, k, e, error)) {
+      if (!encoder.encode(k, e, error)) {
         diag.error(f.loc, error);
         ok = false;
         continue;

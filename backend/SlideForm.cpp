@@ -2,32 +2,35 @@
 //
 // Validation and sizing run over the DAG (each value once, memoized), so a
 // malformed or exponentially shared function is refused before any unfolding
-// allocates; only then is the tree unfolded with an explicit stack.
+// allocates; only then is the tree unfolded with an explicit stack. Constants
+// are numbered through a hash of their bits, so a tree with many distinct
+// constants costs no scan of the table per node.
 //
 //===----------------------------------------------------------------------===//
 #include "backend/SlideForm.h"
 
 #include "ir/Printer.h"
 
+#include <algorithm>
+#include <bit>
 #include <cstdint>
-#include <cstring>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace rigc::backend {
 
 namespace {
 
 /// Checks every value reachable from `root` and returns the size of its
-/// unfolded tree, saturated at `limit + 1`; 0 after setting `error`.
+/// unfolded tree, saturated at `limit + 1`; 0 after setting `error`. Only the
+/// values the root reaches are visited (a function with many outputs pays
+/// for each output's own DAG, not for the whole body each time).
 uint64_t checkedTreeSize(const ir::Function &f, ir::ValueId root, uint64_t limit,
                          std::string &error) {
-  std::vector<uint64_t> size(f.body.size(), 0);  // 0 = not yet sized
-  // Operands precede their users, so sizing in body order up to the root
-  // visits every operand first; unreachable values cost one cheap step each.
-  std::vector<char> reachable(f.body.size(), 0);
-  reachable[root] = 1;
-  for (size_t v = root + 1; v-- > 0;) {
-    if (!reachable[v])
-      continue;
+  std::vector<ir::ValueId> reached{root};
+  std::unordered_map<ir::ValueId, uint64_t> size{{root, 0}};
+  for (size_t k = 0; k < reached.size(); ++k) {
+    const ir::ValueId v = reached[k];
     const ir::Instr &in = f.body[v];
     if (static_cast<unsigned>(in.op) >= ir::kNumOps) {
       error = "%" + std::to_string(v) + " has an invalid op";
@@ -45,12 +48,13 @@ uint64_t checkedTreeSize(const ir::Function &f, ir::ValueId root, uint64_t limit
                 ", which is not defined before it";
         return 0;
       }
-      reachable[operand] = 1;
+      if (size.emplace(operand, 0).second)
+        reached.push_back(operand);
     }
   }
-  for (size_t v = 0; v <= root; ++v) {
-    if (!reachable[v])
-      continue;
+  // Operands precede their users: sizing in id order sizes every operand first.
+  std::sort(reached.begin(), reached.end());
+  for (ir::ValueId v : reached) {
     uint64_t n = 1;
     for (ir::ValueId operand : f.body[v].operands)
       n += size[operand];
@@ -58,8 +62,6 @@ uint64_t checkedTreeSize(const ir::Function &f, ir::ValueId root, uint64_t limit
   }
   return size[root];
 }
-
-bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; }
 
 } // namespace
 
@@ -103,14 +105,10 @@ bool unfoldOutputTree(const ir::Function &f, unsigned outputIndex, std::vector<T
 
 std::vector<float> treeConstants(const ir::Function &f, const std::vector<TreeNode> &nodes) {
   std::vector<float> constants;
+  std::unordered_set<uint32_t> seen;
   for (const TreeNode &node : nodes) {
     const ir::Instr &in = f.body[node.value];
-    if (in.op != ir::Op::Const)
-      continue;
-    bool seen = false;
-    for (float c : constants)
-      seen = seen || sameBits(c, in.imm);
-    if (!seen)
+    if (in.op == ir::Op::Const && seen.insert(std::bit_cast<uint32_t>(in.imm)).second)
       constants.push_back(in.imm);
   }
   return constants;
@@ -118,7 +116,12 @@ std::vector<float> treeConstants(const ir::Function &f, const std::vector<TreeNo
 
 std::string slideForm(const ir::Function &f, const std::vector<TreeNode> &nodes,
                       ConstantSpelling spelling) {
-  std::vector<float> constants = treeConstants(f, nodes);
+  std::unordered_map<uint32_t, size_t> constantIndex; // bits -> k of `.c[k]`
+  if (spelling == ConstantSpelling::Table) {
+    std::vector<float> constants = treeConstants(f, nodes);
+    for (size_t k = 0; k < constants.size(); ++k)
+      constantIndex.emplace(std::bit_cast<uint32_t>(constants[k]), k);
+  }
   std::string out;
   std::vector<unsigned> remaining;  // per open call: operands still to print
   bool needComma = false;
@@ -133,10 +136,7 @@ std::string slideForm(const ir::Function &f, const std::vector<TreeNode> &nodes,
       if (spelling == ConstantSpelling::Number) {
         out += ir::formatFloat(in.imm);
       } else {
-        size_t k = 0;
-        while (!sameBits(constants[k], in.imm))
-          ++k;
-        out += ".c[" + std::to_string(k) + "]";
+        out += ".c[" + std::to_string(constantIndex.at(std::bit_cast<uint32_t>(in.imm))) + "]";
       }
     } else {
       out += ir::mnemonic(in.op);

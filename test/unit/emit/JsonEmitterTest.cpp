@@ -150,3 +150,26 @@ TEST(JsonEmitter, ErrorsWriteNothing) {
   EXPECT_TRUE(text.empty());
   EXPECT_NE(diagnostics.find("error:"), std::string::npos) << diagnostics;
 }
+
+// An expression with several outputs gives one record per output, the text only in the first:
+// repeated per output it made the JSON of an expression with n outputs n times its source.
+TEST(JsonEmitter, SourceOncePerExpression) {
+  ir::Function f;
+  f.name = "pair";
+  f.source = ".O[0] = .I[0] * 2; .O[1] = .I[0] + 1;";
+  f.inputs = {{"A.tx"}};
+  ir::FunctionBuilder b(f);
+  ir::ValueId x = b.input(0);
+  f.outputs = {{"B.tx", 0.0f, b.op(ir::Op::Mul, {x, b.constant(2.0f)})},
+               {"B.ty", 0.0f, b.op(ir::Op::Add, {x, b.constant(1.0f)})}};
+  ir::Module m;
+  m.functions.push_back(f);
+  std::string text, diagnostics;
+  ASSERT_TRUE(emit(m, text, diagnostics)) << diagnostics;
+  json rig = json::parse(text);
+  ASSERT_EQ(rig["expressions"].size(), 2u);
+  EXPECT_EQ(rig["expressions"][0]["source"], f.source);
+  EXPECT_FALSE(rig["expressions"][1].contains("source"));
+  EXPECT_EQ(rig["expressions"][1]["expression"], "pair");
+  EXPECT_EQ(rig["expressions"][1]["compiled"], "add(.i[0], .c[0])");
+}
