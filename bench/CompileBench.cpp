@@ -65,7 +65,7 @@ bool compileXml(const std::string &name, const std::string &text, int level,
   const uint32_t id = sm.addBuffer(name, text);
   bool ok = rigc::frontend::readXmlBuffer(id, sm, diag, expressions);
   rigc::ir::Module module;
-  std::set<std::string> used;
+  rigc::ir::UniqueNames used;
   for (const rigc::ast::Expression &e : expressions) {
     rigc::ir::Function f;
     if (!ok || !rigc::frontend::lowerToIR(e, diag, f)) {
@@ -73,11 +73,7 @@ bool compileXml(const std::string &name, const std::string &text, int level,
       continue;
     }
     // Unique function names, as the tool makes them (the emitters key on them).
-    std::string base = f.name.empty() ? std::string("expr") : f.name, unique = base;
-    for (unsigned n = 2; used.count(unique); ++n)
-      unique = base + "_" + std::to_string(n);
-    used.insert(unique);
-    f.name = unique;
+    f.name = used.make(f.name.empty() ? std::string("expr") : f.name);
     module.functions.push_back(std::move(f));
   }
   ok = ok && diag.errorCount() == 0 && rigc::ir::verify(module, diag);

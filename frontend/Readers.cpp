@@ -80,15 +80,6 @@ std::string fileStem(const std::string &path) {
   return stem.empty() ? "expr" : stem;
 }
 
-/// Makes `name` unique among `taken` with a `_2`, `_3`... suffix.
-std::string uniqueName(std::string name, std::unordered_set<std::string> &taken) {
-  std::string candidate = name;
-  for (unsigned n = 2; taken.count(candidate); ++n)
-    candidate = name + "_" + std::to_string(n);
-  taken.insert(candidate);
-  return candidate;
-}
-
 /// The default name: the first named output plug, else `fallback`.
 std::string defaultName(const ast::Expression &e, const std::string &fallback) {
   for (const std::string &plug : e.outputs)
@@ -343,7 +334,7 @@ SourceLoc elementLoc(const SourceManager &sm, uint32_t fileId, int line) {
 bool readXmlExpression(const tinyxml2::XMLElement *el, SourceLoc elLoc,
                        const std::vector<RawAttribute> *rawAttrs, uint32_t fileId,
                        const SourceManager &sm, DiagnosticEngine &diag, const std::string &stem,
-                       std::unordered_set<std::string> &takenNames,
+                       ir::UniqueNames &takenNames,
                        std::vector<ast::Expression> &out) {
   const std::string &text = sm.text(fileId);
   const char *ixp = el->Attribute("ixp");
@@ -438,7 +429,7 @@ bool readXmlExpression(const tinyxml2::XMLElement *el, SourceLoc elLoc,
     }
   }
   const char *id = el->Attribute("id");
-  e.name = uniqueName(id && *id ? ir::sanitizeName(id) : defaultName(e, stem), takenNames);
+  e.name = takenNames.make(id && *id ? ir::sanitizeName(id) : defaultName(e, stem));
   out.push_back(std::move(e));
   return ok;
 }
@@ -474,7 +465,7 @@ bool readXmlBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
   }
   std::vector<size_t> rawTags = findExpressionTags(text);
   size_t nextRawTag = 0;
-  std::unordered_set<std::string> takenNames;
+  ir::UniqueNames takenNames;
   std::string stem = fileStem(sm.name(fileId));
   bool ok = true;
   unsigned found = 0;

@@ -152,4 +152,17 @@ std::string sanitizeName(std::string_view plug) {
   return s;
 }
 
+std::string UniqueNames::make(const std::string &name) {
+  if (taken_.insert(name).second)
+    return name;
+  unsigned &next = nextSuffix_.try_emplace(name, 2).first->second;
+  for (;; ++next) {
+    std::string candidate = name + "_" + std::to_string(next);
+    if (taken_.insert(candidate).second) {
+      ++next;
+      return candidate;
+    }
+  }
+}
+
 } // namespace rigc::ir

@@ -19,6 +19,8 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace rigc::ir {
@@ -110,5 +112,18 @@ bool structurallyEqual(const Function &f, ValueId a, ValueId b);
 
 /// Makes a name usable as an IR function name: [A-Za-z0-9_] only.
 std::string sanitizeName(std::string_view plug);
+
+/// Hands out names unique among those handed out so far: a name taken
+/// already gets the first free `_2`, `_3`, ... suffix. The next suffix to try
+/// is remembered per name, so n expressions with one name cost O(n) lookups,
+/// not the O(n^2) of probing from `_2` each time.
+class UniqueNames {
+public:
+  std::string make(const std::string &name);
+
+private:
+  std::unordered_set<std::string> taken_;
+  std::unordered_map<std::string, unsigned> nextSuffix_;
+};
 
 } // namespace rigc::ir

@@ -24,7 +24,7 @@ bool loadExpressionFiles(const std::vector<std::string> &paths, SourceManager &s
     ok &= frontend::readFile(path, sm, diag, expressions);
   if (!ok || diag.errorCount() != 0)
     return false;
-  std::set<std::string> used;
+  ir::UniqueNames used;
   for (const ast::Expression &e : expressions) {
     ir::Function f;
     if (!frontend::lowerToIR(e, diag, f)) {
@@ -32,12 +32,7 @@ bool loadExpressionFiles(const std::vector<std::string> &paths, SourceManager &s
       continue;
     }
     // Names must be unique across files too: the IR and every emitter key on them.
-    std::string base = f.name.empty() ? std::string("expr") : f.name;
-    std::string name = base;
-    for (unsigned n = 2; used.count(name); ++n)
-      name = base + "_" + std::to_string(n);
-    used.insert(name);
-    f.name = name;
+    f.name = used.make(f.name.empty() ? std::string("expr") : f.name);
     module.functions.push_back(std::move(f));
   }
   if (!ok || diag.errorCount() != 0)
