@@ -94,40 +94,59 @@ private:
   ValueId build(const Linear &lin, Rewriter &rw, SourceLoc loc) const;
 };
 
-void AffineCanonicalize::collect(ValueId v, double s, bool isRoot, Linear &lin,
+void AffineCanonicalize::collect(ValueId rootId, double rootScale, bool rootIsRoot, Linear &lin,
                                  const Rewriter &rw, std::vector<ValueId> &tree) const {
-  const ir::Instr &in = old_->at(v);
-  if (in.op == Op::Const) {
-    lin.k0 += s * in.imm;
-    return;
+  // An explicit stack, not recursion: a chain of n assignments `$a = $a + x`
+  // is one affine tree n deep (300000 overflowed the stack). Visits are in
+  // the recursive order (operator, then operands left to right), so the
+  // double sums accumulate in the same order and give the same bits.
+  struct Visit {
+    ValueId v;
+    double scale;
+    bool isRoot;
+  };
+  std::vector<Visit> pending{{rootId, rootScale, rootIsRoot}};
+  while (!pending.empty()) {
+    const auto [v, s, isRoot] = pending.back();
+    pending.pop_back();
+    const ir::Instr &in = old_->at(v);
+    if (in.op == Op::Const) {
+      lin.k0 += s * in.imm;
+      continue;
+    }
+    if (!isRoot && !isInternal(v)) {
+      auto key = in.op == Op::Input ? std::make_pair(0, in.index) : std::make_pair(1, v);
+      auto &term = lin.terms[key];
+      term.first = rw.lookup(v);
+      term.second += s;
+      continue;
+    }
+    tree.push_back(v);
+    if (!std::isfinite(s))
+      lin.ok = false;
+    const auto &o = in.operands;
+    auto k = [&](ValueId c) { return static_cast<double>(old_->at(c).imm); };
+    // Operands in the order they are visited; pushed reversed below.
+    Visit next[2];
+    size_t count = 0;
+    switch (in.op) {
+    case Op::Add: next[count++] = {o[0], s, false}; next[count++] = {o[1], s, false}; break;
+    case Op::Sub: next[count++] = {o[0], s, false}; next[count++] = {o[1], -s, false}; break;
+    case Op::Neg: next[count++] = {o[0], -s, false}; break;
+    case Op::Div: next[count++] = {o[0], s / k(o[1]), false}; break;
+    default: { // mul, madd, msub, nmsub with a constant factor
+      int c = constantFactor(*old_, in);
+      double product = s * k(o[c]);
+      ValueId x = o[1 - c];
+      if (in.op == Op::Mul) next[count++] = {x, product, false};
+      if (in.op == Op::MAdd) { next[count++] = {x, product, false}; next[count++] = {o[2], s, false}; }
+      if (in.op == Op::MSub) { next[count++] = {x, product, false}; next[count++] = {o[2], -s, false}; }
+      if (in.op == Op::NMSub) { next[count++] = {o[2], s, false}; next[count++] = {x, -product, false}; }
+    }
+    }
+    while (count > 0)
+      pending.push_back(next[--count]);
   }
-  if (!isRoot && !isInternal(v)) {
-    auto key = in.op == Op::Input ? std::make_pair(0, in.index) : std::make_pair(1, v);
-    auto &term = lin.terms[key];
-    term.first = rw.lookup(v);
-    term.second += s;
-    return;
-  }
-  tree.push_back(v);
-  const auto &o = in.operands;
-  auto k = [&](ValueId c) { return static_cast<double>(old_->at(c).imm); };
-  switch (in.op) {
-  case Op::Add: collect(o[0], s, false, lin, rw, tree); collect(o[1], s, false, lin, rw, tree); break;
-  case Op::Sub: collect(o[0], s, false, lin, rw, tree); collect(o[1], -s, false, lin, rw, tree); break;
-  case Op::Neg: collect(o[0], -s, false, lin, rw, tree); break;
-  case Op::Div: collect(o[0], s / k(o[1]), false, lin, rw, tree); break;
-  default: { // mul, madd, msub, nmsub with a constant factor
-    int c = constantFactor(*old_, in);
-    double product = s * k(o[c]);
-    ValueId x = o[1 - c];
-    if (in.op == Op::Mul) collect(x, product, false, lin, rw, tree);
-    if (in.op == Op::MAdd) { collect(x, product, false, lin, rw, tree); collect(o[2], s, false, lin, rw, tree); }
-    if (in.op == Op::MSub) { collect(x, product, false, lin, rw, tree); collect(o[2], -s, false, lin, rw, tree); }
-    if (in.op == Op::NMSub) { collect(o[2], s, false, lin, rw, tree); collect(x, -product, false, lin, rw, tree); }
-  }
-  }
-  if (!std::isfinite(s))
-    lin.ok = false;
 }
 
 /// Instructions after fuse-madd: one per op, less one per add/sub that can
@@ -156,21 +175,32 @@ unsigned AffineCanonicalize::fusedCost(const InstrAt &at, const std::vector<Valu
   return cost;
 }
 
-/// Whether the old tree at `oldId` is already the tree built at `newId`.
+/// Whether the old tree at `oldId` is already the tree built at `newId`
+/// (iterative, as collect: the trees can be as deep as the function).
 bool AffineCanonicalize::sameShape(ValueId oldId, ValueId newId, const Rewriter &rw) const {
-  const ir::Instr &a = old_->at(oldId);
-  const ir::Instr &b = rw.at(newId);
-  if (a.op == Op::Const)
-    return b.op == Op::Const && std::memcmp(&a.imm, &b.imm, sizeof(float)) == 0;
-  // Outside the tree only identity counts (and recursing there could
-  // follow every path of a shared DAG).
-  if (!isTreeNode(oldId))
-    return rw.lookup(oldId) == newId;
-  if (a.op != b.op || a.op == Op::Input || a.operands.size() != b.operands.size())
-    return false;
-  for (size_t i = 0; i < a.operands.size(); ++i)
-    if (!sameShape(a.operands[i], b.operands[i], rw))
+  std::vector<std::pair<ValueId, ValueId>> pending{{oldId, newId}};
+  while (!pending.empty()) {
+    const auto [o, n] = pending.back();
+    pending.pop_back();
+    const ir::Instr &a = old_->at(o);
+    const ir::Instr &b = rw.at(n);
+    if (a.op == Op::Const) {
+      if (b.op != Op::Const || std::memcmp(&a.imm, &b.imm, sizeof(float)) != 0)
+        return false;
+      continue;
+    }
+    // Outside the tree only identity counts (and walking there could
+    // follow every path of a shared DAG).
+    if (!isTreeNode(o)) {
+      if (rw.lookup(o) != n)
+        return false;
+      continue;
+    }
+    if (a.op != b.op || a.op == Op::Input || a.operands.size() != b.operands.size())
       return false;
+    for (size_t i = 0; i < a.operands.size(); ++i)
+      pending.push_back({a.operands[i], b.operands[i]});
+  }
   return true;
 }
 

@@ -222,3 +222,26 @@ TEST(HoistSelect, IsExactOnTheSeedExampleB) {
     EXPECT_EQ(std::memcmp(&want, &got, sizeof want), 0) << xv;
   }
 }
+
+// `$a = $a + A.ty;` repeated: one affine tree as deep as the function. affine-canon walked it
+// recursively and overflowed the stack at 300000 (a crash from a valid 4 MB .expr); every pass
+// must handle a chain as deep as the body. Expected by hand: x + n*y = 1 + 300000*2 = 600001,
+// exact in float32, as one madd(y, 300000, x).
+TEST(Passes, EveryPassHandlesAChainAsDeepAsTheFunction) {
+  constexpr unsigned kDepth = 300000;
+  ir::Function f = oneOutput("chain", 2);
+  ir::FunctionBuilder b(f);
+  ir::ValueId acc = b.input(0);
+  for (unsigned k = 0; k < kDepth; ++k)
+    acc = b.op(Op::Add, {acc, b.input(1)});
+  f.outputs[0].value = acc;
+  for (const std::vector<std::string> &pipeline :
+       {passes::pipelineForLevel(1, false), passes::pipelineForLevel(2, false),
+        passes::pipelineForLevel(2, true)}) {
+    ir::Module m;
+    m.functions.push_back(f);
+    ASSERT_TRUE(runPasses(m, pipeline));
+    std::vector<float> inputs = {1.0f, 2.0f};
+    EXPECT_EQ(ir::interpret(m.functions[0], inputs).at(0), 600001.0f);
+  }
+}
