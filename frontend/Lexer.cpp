@@ -9,6 +9,8 @@
 //===----------------------------------------------------------------------===//
 #include "frontend/Lexer.h"
 
+#include "support/Float32.h"
+
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -297,7 +299,24 @@ private:
     t = make(TokenKind::Number, begin);
     t.number = std::strtod(t.text.c_str(), nullptr);
     t.isInt = isInt;
+    checkFloat32Range(t, begin);
     return true;
+  }
+
+  /// The runtime holds every number in float32: a literal past its range
+  /// would silently become infinity (an error), one too small for its
+  /// smallest subnormal becomes 0 (a warning: `1e-50` meaning "tiny" is
+  /// harmless, but it is not what was written). The token stays, so the
+  /// parser goes on without a second error.
+  void checkFloat32Range(Token &t, size_t begin) {
+    if (!fitsFloat32(t.number)) {
+      error(begin, pos_, "number '" + t.text + "' is out of range: the largest float32 is "
+                         "3.4028235e38");
+      t.number = 0;
+    } else if (t.number != 0 && static_cast<float>(t.number) == 0.0f) {
+      diag_.warning(locAt(begin), "number '" + t.text + "' is below the smallest float32 "
+                                  "(1.4e-45) and reads as 0", rawLength(begin, pos_));
+    }
   }
 
   /// plugindex ::= '.I' '[' digits ']' | '.O' '[' digits ']'

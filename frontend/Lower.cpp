@@ -27,6 +27,8 @@
 //===----------------------------------------------------------------------===//
 #include "frontend/Frontend.h"
 #include "frontend/Parser.h"
+#include "ir/Printer.h"
+#include "rigc/OpSemantics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -94,10 +96,13 @@ bool literalZero(const Expr &e) {
   return e.kind == Expr::Kind::Unary && e.unaryOp != UnaryOp::Not && literalZero(*e.operands[0]);
 }
 
-std::string formatInt(double v) {
-  std::ostringstream os;
-  os << static_cast<long long>(v);
-  return os.str();
+/// A number as a float literal of the language: "7.0", "0.5", "1e20" (the
+/// shortest spelling of the float32, with ".0" where that reads as an int).
+std::string floatLiteral(float v) {
+  std::string text = ir::formatFloat(v);
+  if (text.find_first_of(".en") == std::string::npos) // not a fraction, exponent, inf or nan
+    text += ".0";
+  return text;
 }
 
 class Lowerer {
@@ -446,9 +451,13 @@ private:
     double a, b;
     if (e.binaryOp == BinaryOp::Div && intLiteral(lhsExpr, a) && intLiteral(rhsExpr, b) &&
         b != 0 && std::fmod(a, b) != 0) {
-      diag_.warning(e.opLoc, "integer division " + formatInt(a) + "/" + formatInt(b) + " is " +
-                                 formatInt(std::trunc(a / b)) + " in MEL; write " +
-                                 formatInt(a) + ".0/" + formatInt(b) + " for a fraction");
+      // The values the program computes with: the literals in float32 and
+      // idiv on them (a cast of 1e20 to an integer type printed
+      // -9223372036854775808).
+      const float fa = static_cast<float>(a), fb = static_cast<float>(b);
+      diag_.warning(e.opLoc, "integer division " + ir::formatFloat(fa) + "/" + ir::formatFloat(fb) +
+                                 " is " + ir::formatFloat(sem::idiv(fa, fb)) + " in MEL; write " +
+                                 floatLiteral(fa) + "/" + ir::formatFloat(fb) + " for a fraction");
     }
     Typed l = lowerExpr(lhsExpr);
     Typed r = lowerExpr(rhsExpr);

@@ -22,6 +22,7 @@
 #include "frontend/Frontend.h"
 #include "frontend/MayaAscii.h"
 #include "frontend/Parser.h"
+#include "support/Float32.h"
 
 #include <tinyxml2.h>
 
@@ -301,6 +302,13 @@ bool parseInit(const char *text, SourceLoc loc, DiagnosticEngine &diag,
       diag.error(loc, "invalid number '" + word + "' in the 'init' attribute");
       return false;
     }
+    // strtod also reads "inf", "nan" and 1e39, which a float32 output
+    // cannot start at: the engine would see infinity or NaN.
+    if (!fitsFloat32(v)) {
+      diag.error(loc, "init value '" + word + "' is not a finite float32 number (at most "
+                      "3.4028235e38 in magnitude)");
+      return false;
+    }
     values.push_back(v);
   }
   return true;
@@ -417,7 +425,12 @@ bool readXmlExpression(const tinyxml2::XMLElement *el, SourceLoc elLoc,
 
   if (const char *init = el->Attribute("init")) {
     std::vector<double> values;
-    if (!parseInit(init, elLoc, diag, values)) {
+    SourceLoc initLoc = elLoc; // the attribute's value where the raw scan found it
+    if (rawAttrs)
+      for (const RawAttribute &a : *rawAttrs)
+        if (a.name == "init")
+          initLoc = sm.locForOffset(fileId, a.valueBegin);
+    if (!parseInit(init, initLoc, diag, values)) {
       ok = false;
     } else {
       if (values.size() > e.outputs.size())

@@ -9,14 +9,21 @@
 // Built-ins fold too (clamp, linstep, pow, sind, ...). Folding calls
 // ir::evaluateOp, the interpreter's own evaluation, so a folded constant has
 // the bits the unoptimized program would compute: the pass is exact on every
-// input, NaN and infinity included. It will NOT fold anything that reads an
+// input, NaN and infinity included. A fold of finite constants to infinity
+// or NaN (`1.0/(1-1)`, `1e38*10`, `sqrt(-1)`) is almost always a mistake the
+// engine would only show as a broken pose, so it is folded and warned about
+// at the operation, with the values. It will NOT fold anything that reads an
 // input, even where the result is known (`x * 0`, `x - x`): that is
 // remove-identities' job, and only for finite inputs.
 //
 //===----------------------------------------------------------------------===//
 #include "ir/Interpreter.h"
+#include "ir/Printer.h"
 #include "passes/Pass.h"
 #include "passes/Rewriter.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace rigc::passes {
 namespace {
@@ -26,7 +33,7 @@ using ir::ValueId;
 
 class BakeConstants final : public Pass {
 public:
-  bool run(ir::Function &f, PassContext &) override {
+  bool run(ir::Function &f, PassContext &ctx) override {
     return rewriteBottomUp(f, [&](Rewriter &rw, const ir::Instr &in) -> ValueId {
       if (in.op == Op::Const || in.op == Op::Input)
         return ir::kNoValue;
@@ -38,8 +45,21 @@ public:
         values.push_back(*c);
       }
       ++folded;
-      return rw.constant(ir::evaluateOp(in.op, values), in.loc);
+      float result = ir::evaluateOp(in.op, values);
+      if (!std::isfinite(result) &&
+          std::all_of(values.begin(), values.end(), [](float v) { return std::isfinite(v); }))
+        ctx.warn(in.loc, "constant " + describe(in.op, values) + " is " + ir::formatFloat(result) +
+                             " in float32");
+      return rw.constant(result, in.loc);
     });
+  }
+
+  /// `div(1, 0)`: the operation and its folded operands, as the IR spells them.
+  static std::string describe(Op op, const std::vector<float> &values) {
+    std::string text = std::string(ir::mnemonic(op)) + "(";
+    for (size_t k = 0; k < values.size(); ++k)
+      text += (k ? ", " : "") + ir::formatFloat(values[k]);
+    return text + ")";
   }
 
 private:

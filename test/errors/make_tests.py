@@ -140,7 +140,7 @@ read-assigned-plug, division-by-zero, int-division-warning), with location and c
 
 readers = [
     Case('no-ixp', 'xml', '<rig>\n  <expression id="e" o0="A.tx"/>\n</rig>\n', 2, '<expression', "<expression> element has no 'ixp' attribute (the expression text)"),
-    Case('bad-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="0 abc"/>\n</rig>\n', 2, '<expression', "invalid number 'abc' in the 'init' attribute", length=1),
+    Case('bad-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="0 abc"/>\n</rig>\n', 2, '0 abc', "invalid number 'abc' in the 'init' attribute", length=1),
     Case('plug-index-too-large', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" i5000="B.ty"/>\n</rig>\n', 2, '<expression', "attribute 'i5000' has an index larger than 4095", length=1),
     Case('extra-init', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="1 2"/>\n</rig>\n', 2, '<expression', "'init' has 2 values but the expression has 1 output(s); the extra values are ignored", length=1, severity='warning'),
     Case('named-plug-in-ixp', 'xml', X('.O[0] = B.ty;'), 2, 'B.ty', "named plug 'B.ty' in internal expression text: internal text reads inputs as .I[n]"),
@@ -151,6 +151,33 @@ readers = [
 write('readers.test', '''
 Diagnostics of frontend/Readers.cpp (XML export and Expression Editor text) not already tested
 in test/frontend, with location and caret.''', readers)
+
+INIT = lambda v: '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" init="%s"/>\n</rig>\n' % v
+numbers = [
+    Case('literal-too-large', 'expr', 'A.tx = B.ty * 1e39;\n', 1, '1e39', "number '1e39' is out of range: the largest float32 is 3.4028235e38"),
+    Case('literal-double-not-float', 'expr', 'A.tx = 1e308 * 10;\n', 1, '1e308', "number '1e308' is out of range: the largest float32 is 3.4028235e38"),
+    Case('literal-past-double', 'expr', 'A.tx = 1e400;\n', 1, '1e400', "number '1e400' is out of range: the largest float32 is 3.4028235e38"),
+    Case('literal-just-past-max', 'expr', 'A.tx = 3.4028236e38;\n', 1, '3.4028236e38', "number '3.4028236e38' is out of range: the largest float32 is 3.4028235e38"),
+    Case('literal-int-too-large', 'xml', X('.O[0] = 999999999999999999999999999999999999999;'), 2, '999999999999999999999999999999999999999', "number '999999999999999999999999999999999999999' is out of range: the largest float32 is 3.4028235e38"),
+    Case('literal-underflow', 'expr', 'A.tx = B.ty + 1e-50;\n', 1, '1e-50', "number '1e-50' is below the smallest float32 (1.4e-45) and reads as 0", severity='warning'),
+    Case('init-inf', 'xml', INIT('inf'), 2, 'inf', "init value 'inf' is not a finite float32 number (at most 3.4028235e38 in magnitude)", length=1),
+    Case('init-nan', 'xml', INIT('nan'), 2, 'nan', "init value 'nan' is not a finite float32 number (at most 3.4028235e38 in magnitude)", length=1),
+    Case('init-too-large', 'xml', INIT('1e39'), 2, '1e39', "init value '1e39' is not a finite float32 number (at most 3.4028235e38 in magnitude)", length=1),
+    # The values the program computes with, in float32 (a cast to long long printed
+    # -9223372036854775808/7): 1e20 / 7 = 1.4285715e19; float32(1e11) = 99999997952, / 3 rounds
+    # to 33333331968 (shortest spelling 33333332000).
+    Case('int-division-large', 'expr', 'A.tx = 99999999999999999999/7;\n', 1, '/', "integer division 1e20/7 is 1.4285715e19 in MEL; write 1e20/7 for a fraction", severity='warning'),
+    Case('int-division-float-rounded', 'expr', 'A.tx = 100000000000/3;\n', 1, '/', "integer division 100000000000/3 is 33333332000 in MEL; write 100000000000.0/3 for a fraction", severity='warning'),
+    # bake-constants (at -O2, the default) folds finite constants to infinity or NaN with a warning.
+    Case('fold-to-inf', 'expr', 'A.tx = 1.0/(1-1);\n', 1, '/', "constant div(1, 0) is inf in float32", severity='warning'),
+    Case('fold-overflow', 'expr', 'A.tx = 1e38*10;\n', 1, '*', "constant mul(1e38, 10) is inf in float32", severity='warning'),
+    Case('fold-to-nan', 'expr', 'A.tx = 2 + sqrt(-1);\n', 1, 'sqrt', "constant sqrt(-1) is nan in float32", length=1, severity='warning'),
+]
+write('numbers.test', '''
+Numbers that do not fit in float32 (issue 14, section 5): literals past its range are errors at
+the literal, init values that are not finite float32 numbers are errors, folding finite constants
+to inf or NaN is a warning with the values, and the integer-division warning prints the float32
+values the program computes.''', numbers)
 
 ir_cases = [
     Case('name-after-sigil', 'rir', 'expr @f() -> ("x" init 0) {\n  % = const 1\n  output 0, %0\n}\n', 2, '%', "expected a name after '%'", cmd='opt'),

@@ -14,7 +14,8 @@
 // well-conditioned expression is held to a few ulps and one with cancellation
 // only to what float32 can deliver. Vectors whose literals or inputs lie
 // outside float32's range (1.8e308) cannot be represented by the runtime at
-// all; they are counted and reported, not compared.
+// all (rigc refuses such a literal with an error); they are counted and
+// reported, not compared.
 //
 //===----------------------------------------------------------------------===//
 #include "frontend/Frontend.h"
@@ -86,6 +87,12 @@ void runAtLevel(int level) {
     rigc::ir::Module m;
     std::string errors;
     if (!rigc::frontend::compileInternalText(v.ixp, m, &errors)) {
+      // A literal float32 cannot hold (DBL_MAX) is refused by the lexer with
+      // a located error: such a vector is outside the runtime's range.
+      if (errors.find("is out of range: the largest float32 is") != std::string::npos) {
+        ++outOfRange;
+        continue;
+      }
       ADD_FAILURE() << v.source << ": does not compile: " << v.ixp << "\n" << errors;
       if (++failed > 20)
         break;
