@@ -85,7 +85,7 @@ const char *helperDefinition(ir::Op op) {
   case Op::Linstep:
     return "inline float linstep(float s, float e, float p) {\n"
            "  if (p < s) return 0.0f;\n"
-           "  if (p > e) return 1.0f;\n"
+           "  if (p > e || (p == s && e == s)) return 1.0f;\n"
            "  return (p - s) / (e - s);\n"
            "}";
   case Op::Smoothstep:

@@ -133,7 +133,7 @@ double hMin(double a, double b) { return a < b ? a : b; }
 double hMax(double a, double b) { return a > b ? a : b; }
 double hClamp(double lo, double hi, double v) { return v < lo ? lo : (v > hi ? hi : v); }
 double hLinstep(double s, double e, double p) {
-  return p < s ? 0.0 : (p > e ? 1.0 : (p - s) / (e - s));
+  return p < s ? 0.0 : (p > e || (p == s && e == s) ? 1.0 : (p - s) / (e - s)); // a step at s == e
 }
 double hSmoothstep(double s, double e, double p) {
   double t = hLinstep(s, e, p);
@@ -384,7 +384,7 @@ local function min2(a, b) if a < b then return a else return b end end
 local function max2(a, b) if a > b then return a else return b end end
 local function hypot(a, b) return sqrt(a * a + b * b) end
 local function clamp(lo, hi, v) if v < lo then return lo elseif v > hi then return hi else return v end end
-local function linstep(s, e, p) if p < s then return 0.0 elseif p > e then return 1.0 else return (p - s) / (e - s) end end
+local function linstep(s, e, p) if p < s then return 0.0 elseif p > e or (p == s and e == s) then return 1.0 else return (p - s) / (e - s) end end
 local function smoothstep(s, e, p) local t = linstep(s, e, p) return t * t * (3.0 - 2.0 * t) end
 local function hermite(s, e, t1, t2, u)
   local u2 = u * u

@@ -43,7 +43,7 @@ inline double exactOp(ir::Op op, const double *a) {
   constexpr double kDeg = 57.295779513082320876798154814105;
   auto truth = [](double x) { return x != 0.0; };
   auto linstep = [](double s, double e, double p) {
-    return p < s ? 0.0 : p > e ? 1.0 : (p - s) / (e - s);
+    return p < s ? 0.0 : p > e || (p == s && e == s) ? 1.0 : (p - s) / (e - s); // a step at s == e
   };
   switch (op) {
   case Op::Const: case Op::Input: return 0;

@@ -53,10 +53,14 @@ inline float min(float a, float b) { return a < b ? a : b; }
 inline float max(float a, float b) { return a > b ? a : b; }
 /// Maya: clamp(min, max, value).
 inline float clamp(float lo, float hi, float v) { return v < lo ? lo : (v > hi ? hi : v); }
-/// Maya: linstep(start, end, param).
+/// Maya: linstep(start, end, param): 0 below start, 1 above end, linear
+/// between. With start == end nothing lies between, and the result is a step:
+/// 0 below start, 1 at or above it (the division would give 0/0 = NaN at
+/// param == start). With start > end the two rules already make the same
+/// step. A NaN param stays NaN.
 inline float linstep(float s, float e, float p) {
   if (p < s) return 0.0f;
-  if (p > e) return 1.0f;
+  if (p > e || (p == s && e == s)) return 1.0f;
   return (p - s) / (e - s);
 }
 /// Maya: smoothstep(start, end, param) = t*t*(3 - 2t) with t = linstep.
