@@ -172,4 +172,32 @@ std::string print(const Expression &e) {
   return p.os.str();
 }
 
+namespace {
+size_t countNodes(const Expr &e) {
+  size_t n = 1;
+  for (const ExprPtr &operand : e.operands)
+    n += countNodes(*operand);
+  return n;
+}
+size_t countNodes(const Stmt &s) {
+  size_t n = 1;
+  for (const Expr *e : {s.value.get(), s.cond.get()})
+    if (e)
+      n += countNodes(*e);
+  for (const Stmt *child : {s.then.get(), s.otherwise.get()})
+    if (child)
+      n += countNodes(*child);
+  for (const StmtPtr &child : s.body)
+    n += countNodes(*child);
+  return n;
+}
+} // namespace
+
+size_t countNodes(const Expression &e) {
+  size_t n = 0;
+  for (const StmtPtr &s : e.body)
+    n += countNodes(*s);
+  return n;
+}
+
 } // namespace rigc::ast

@@ -18,8 +18,10 @@
 
 namespace rigc::ast {
 
-enum class UnaryOp { Neg, Plus, Not };
-enum class BinaryOp { Mul, Div, Rem, Add, Sub, Lt, Le, Gt, Ge, Eq, Ne, And, Or };
+// One byte each, so that a node's flags pack into one word (the AST is most
+// of the frontend's memory: a node per operand and operator).
+enum class UnaryOp : uint8_t { Neg, Plus, Not };
+enum class BinaryOp : uint8_t { Mul, Div, Rem, Add, Sub, Lt, Le, Gt, Ge, Eq, Ne, And, Or };
 
 const char *spelling(UnaryOp op);
 const char *spelling(BinaryOp op);
@@ -28,7 +30,7 @@ struct Expr;
 using ExprPtr = std::unique_ptr<Expr>;
 
 struct Expr {
-  enum class Kind {
+  enum class Kind : uint8_t {
     Number,   ///< 3, 2.5, .5, 1e-3; isInt when written without '.' or exponent
     Input,    ///< .I[index]
     Output,   ///< .O[index] read as a value (an error the checker reports)
@@ -40,19 +42,20 @@ struct Expr {
     Ternary,  ///< cond ? a : b
     Call,     ///< name(args)
   };
+  // Fields in an order that leaves no padding: 104 bytes, not 120.
   Kind kind;
-  SourceLoc loc;
-  double number = 0;          ///< Number
-  bool isInt = false;         ///< Number: MEL int literal
-  bool isTimeKeyword = false; ///< Plug: `time` or `frame`, an input the caller supplies
-  unsigned index = 0;         ///< Input / Output
-  std::string name;           ///< Plug: "Node.attr"; Local: "$x"; Call: "clamp"
   UnaryOp unaryOp = UnaryOp::Neg;
   BinaryOp binaryOp = BinaryOp::Add;
+  bool isInt = false;         ///< Number: MEL int literal
+  bool isTimeKeyword = false; ///< Plug: `time` or `frame`, an input the caller supplies
+  uint16_t depth = 1;         ///< height of this subtree (the parser bounds it at 2000)
+  SourceLoc loc;
+  unsigned index = 0;         ///< Input / Output
+  double number = 0;          ///< Number
+  std::string name;           ///< Plug: "Node.attr"; Local: "$x"; Call: "clamp"
   std::vector<ExprPtr> operands; ///< Unary: 1, Binary: 2, Ternary: 3, Call: args
   SourceLoc opLoc;            ///< Unary/Binary: the operator; Ternary: the '?'
   unsigned length = 1;        ///< columns of the first token (Call: the name)
-  unsigned depth = 1;         ///< height of this subtree (the parser bounds it)
 
   explicit Expr(Kind k, SourceLoc l = {}) : kind(k), loc(l) {}
 };
@@ -60,28 +63,29 @@ struct Expr {
 struct Stmt;
 using StmtPtr = std::unique_ptr<Stmt>;
 
-enum class LocalType { Float, Int };
+enum class LocalType : uint8_t { Float, Int };
 
 struct Stmt {
-  enum class Kind {
+  enum class Kind : uint8_t {
     Assign,   ///< target = value;
     Decl,     ///< float $x [= value];  int $x [= value];
     If,       ///< if (cond) then [else otherwise]
     Block,    ///< { body }
     Empty,    ///< ;
   };
-  enum class Target { Output, Plug, Local };
+  enum class Target : uint8_t { Output, Plug, Local };
+  // Fields in an order that leaves no padding between them.
   Kind kind;
-  SourceLoc loc;
   // Assign
   Target target = Target::Output;
-  unsigned outputIndex = 0;   ///< Target::Output
-  std::string targetName;     ///< Target::Plug "Node.attr", Target::Local "$x"; Decl: "$x"
-  SourceLoc targetLoc;
-  unsigned targetLength = 1;  ///< columns of the target token
-  ExprPtr value;              ///< Assign, Decl (may be null for Decl)
   // Decl
   LocalType declType = LocalType::Float;
+  SourceLoc loc;
+  unsigned outputIndex = 0;   ///< Target::Output
+  unsigned targetLength = 1;  ///< columns of the target token
+  SourceLoc targetLoc;
+  std::string targetName;     ///< Target::Plug "Node.attr", Target::Local "$x"; Decl: "$x"
+  ExprPtr value;              ///< Assign, Decl (may be null for Decl)
   // If
   ExprPtr cond;
   StmtPtr then;
@@ -106,5 +110,8 @@ struct Expression {
 
 /// Prints the tree in an indented, readable form (`rigc compile --emit=ast`).
 std::string print(const Expression &e);
+
+/// The nodes (statements and expressions) of an expression's tree.
+size_t countNodes(const Expression &e);
 
 } // namespace rigc::ast

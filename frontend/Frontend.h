@@ -41,6 +41,10 @@ bool parseInternal(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
 /// Lowers one expression to IR. Reports reading an unassigned local, int
 /// divisions that drop a remainder (warning), and other semantic errors.
 bool lowerToIR(const ast::Expression &e, DiagnosticEngine &diag, ir::Function &out);
+/// The same, consuming `e`: each top-level statement is freed once lowered
+/// and the text moves into the function, so the tree and the IR are never
+/// both whole in memory. `e` is left with no statements and no text.
+bool lowerToIR(ast::Expression &&e, DiagnosticEngine &diag, ir::Function &out);
 
 /// For tests and corpora: parse and lower internal-form text into a module of
 /// one function named `name`. On failure returns false and, if `errors` is

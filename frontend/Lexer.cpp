@@ -14,6 +14,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -133,32 +134,31 @@ bool isIdentStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) |
 bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-class Scanner {
+} // namespace
+
+class Lexer::Scanner {
 public:
   Scanner(const TextSource &src, const SourceManager &sm, DiagnosticEngine &diag)
-      : src_(src), text_(src.text), sm_(sm), diag_(diag) {}
-
-  std::vector<Token> run() {
-    std::vector<Token> tokens;
-    // Tokens average several characters with their spacing; one guess up
-    // front saves most of the regrowth (each regrowth moves every token).
-    tokens.reserve(text_.size() / 4 + 1);
+      : src_(src), text_(src.text), sm_(sm), diag_(diag) {
     // A UTF-8 byte order mark is not part of the expression.
     if (text_.substr(0, 3) == "\xEF\xBB\xBF")
       pos_ = 3;
+  }
+
+  /// The next token; EndOfFile at the end, and again on every later call.
+  Token next() {
     for (;;) {
       skipSpaceAndComments();
-      if (pos_ >= text_.size())
-        break;
+      if (pos_ >= text_.size()) {
+        Token eof;
+        eof.kind = TokenKind::EndOfFile;
+        eof.loc = locAt(text_.size());
+        return eof;
+      }
       Token t;
       if (scanToken(t))
-        tokens.push_back(std::move(t));
+        return t;
     }
-    Token eof;
-    eof.kind = TokenKind::EndOfFile;
-    eof.loc = locAt(text_.size());
-    tokens.push_back(eof);
-    return tokens;
   }
 
 private:
@@ -445,11 +445,20 @@ private:
   }
 };
 
-} // namespace
+Lexer::Lexer(const TextSource &src, const SourceManager &sm, DiagnosticEngine &diag)
+    : scanner_(std::make_unique<Scanner>(src, sm, diag)) {}
+Lexer::~Lexer() = default;
+
+Token Lexer::next() { return scanner_->next(); }
 
 std::vector<Token> tokenize(const TextSource &src, const SourceManager &sm,
                             DiagnosticEngine &diag) {
-  return Scanner(src, sm, diag).run();
+  std::vector<Token> tokens;
+  Lexer lexer(src, sm, diag);
+  do
+    tokens.push_back(lexer.next());
+  while (tokens.back().kind != TokenKind::EndOfFile);
+  return tokens;
 }
 
 } // namespace rigc::frontend

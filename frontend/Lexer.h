@@ -18,6 +18,7 @@
 
 #include "support/Diagnostics.h"
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -80,7 +81,25 @@ struct TextSource {
 /// Largest .I[n] / .O[n] index accepted (keeps tables small on bad input).
 constexpr unsigned kMaxPlugIndex = 4095;
 
-/// Tokenizes the whole text; the result always ends with one EndOfFile token.
+/// Hands out the tokens of a text one at a time, diagnosing malformed ones as
+/// it meets them. The parser keeps only the token it is at and one of
+/// lookahead, so a whole file's tokens are never held at once (they took 36
+/// bytes of memory per input byte). `src` must outlive the lexer.
+class Lexer {
+public:
+  Lexer(const TextSource &src, const SourceManager &sm, DiagnosticEngine &diag);
+  ~Lexer();
+  Lexer(const Lexer &) = delete;
+  Lexer &operator=(const Lexer &) = delete;
+  /// The next token; EndOfFile at the end of the text, and on every call after.
+  Token next();
+
+private:
+  class Scanner;
+  std::unique_ptr<Scanner> scanner_;
+};
+
+/// Tokenizes the whole text (for tests); the result ends with one EndOfFile token.
 std::vector<Token> tokenize(const TextSource &src, const SourceManager &sm,
                             DiagnosticEngine &diag);
 

@@ -107,18 +107,30 @@ std::string floatLiteral(float v) {
 
 class Lowerer {
 public:
-  Lowerer(const ast::Expression &e, DiagnosticEngine &diag, ir::Function &f)
-      : expr_(e), diag_(diag), f_(f), b_(f) {}
+  /// With `consume`, the expression is `e` itself and lowering frees each
+  /// top-level statement once it is lowered, and takes the text: the tree
+  /// and the IR it becomes are then never both whole in memory.
+  Lowerer(const ast::Expression &e, DiagnosticEngine &diag, ir::Function &f,
+          ast::Expression *consume = nullptr)
+      : expr_(e), consume_(consume), diag_(diag), f_(f), b_(f) {}
 
   bool run() {
     f_ = ir::Function();
     f_.name = expr_.name;
     f_.loc = expr_.loc;
-    f_.source = expr_.text;
+    if (consume_)
+      f_.source = std::move(consume_->text);
+    else
+      f_.source = expr_.text;
     unsigned numInputs = static_cast<unsigned>(expr_.inputs.size());
     unsigned numOutputs = static_cast<unsigned>(expr_.outputs.size());
+    size_t nodes = 0;
     for (const ast::StmtPtr &s : expr_.body)
-      measure(*s, numInputs, numOutputs);
+      measure(*s, numInputs, numOutputs, nodes);
+    // About one instruction per node (a literal is one const, an operator one
+    // op; selects and conversions come on top): reserving it spares the
+    // regrowth that would hold the old and the new body at once.
+    f_.body.reserve(nodes + numOutputs + numOutputs / 4 + 16);
     f_.inputs.resize(numInputs);
     for (size_t i = 0; i < expr_.inputs.size(); ++i)
       f_.inputs[i].plug = expr_.inputs[i];
@@ -130,8 +142,13 @@ public:
     }
     outputs_.assign(numOutputs, ir::kNoValue);
     scopeBegin_.push_back(0);
-    for (const ast::StmtPtr &s : expr_.body)
-      lowerStmt(*s);
+    for (size_t k = 0; k < expr_.body.size(); ++k) {
+      lowerStmt(*expr_.body[k]);
+      if (consume_)
+        consume_->body[k].reset();
+    }
+    if (consume_)
+      consume_->body.clear();
     for (size_t i = 0; i < numOutputs; ++i)
       f_.outputs[i].value = materialize(outputs_[i], i);
     return ok_;
@@ -139,6 +156,7 @@ public:
 
 private:
   const ast::Expression &expr_;
+  ast::Expression *consume_;
   DiagnosticEngine &diag_;
   ir::Function &f_;
   ir::FunctionBuilder b_;
@@ -166,24 +184,27 @@ private:
     diag_.error(loc, message, length);
   }
 
-  /// Table sizes must cover every index the text uses.
-  void measure(const Stmt &s, unsigned &numInputs, unsigned &numOutputs) {
+  /// Table sizes must cover every index the text uses; `nodes` counts the
+  /// tree's nodes, to size the body.
+  void measure(const Stmt &s, unsigned &numInputs, unsigned &numOutputs, size_t &nodes) {
+    ++nodes;
     if (s.kind == Stmt::Kind::Assign && s.target == Stmt::Target::Output)
       numOutputs = std::max(numOutputs, s.outputIndex + 1);
     for (const Expr *e : {s.value.get(), s.cond.get()})
       if (e)
-        measure(*e, numInputs);
+        measure(*e, numInputs, nodes);
     for (const Stmt *child : {s.then.get(), s.otherwise.get()})
       if (child)
-        measure(*child, numInputs, numOutputs);
+        measure(*child, numInputs, numOutputs, nodes);
     for (const ast::StmtPtr &child : s.body)
-      measure(*child, numInputs, numOutputs);
+      measure(*child, numInputs, numOutputs, nodes);
   }
-  void measure(const Expr &e, unsigned &numInputs) {
+  void measure(const Expr &e, unsigned &numInputs, size_t &nodes) {
+    ++nodes;
     if (e.kind == Expr::Kind::Input)
       numInputs = std::max(numInputs, e.index + 1);
     for (const ast::ExprPtr &operand : e.operands)
-      measure(*operand, numInputs);
+      measure(*operand, numInputs, nodes);
   }
 
   ValueId materialize(ValueId v, size_t output) {
@@ -504,6 +525,12 @@ private:
 bool lowerToIR(const ast::Expression &e, DiagnosticEngine &diag, ir::Function &out) {
   unsigned errorsBefore = diag.errorCount();
   bool ok = Lowerer(e, diag, out).run();
+  return ok && diag.errorCount() == errorsBefore;
+}
+
+bool lowerToIR(ast::Expression &&e, DiagnosticEngine &diag, ir::Function &out) {
+  unsigned errorsBefore = diag.errorCount();
+  bool ok = Lowerer(e, diag, out, &e).run();
   return ok && diag.errorCount() == errorsBefore;
 }
 

@@ -654,6 +654,7 @@ bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &d
   if (!scanMayaAscii(fileId, sm, diag, nodes))
     return false;
   bool ok = true;
+  size_t fileNodes = 0;
   for (MayaExpressionNode &node : nodes) {
     if (!node.hasIxp) {
       diag.warning(node.loc, "expression node '" + node.name + "' has no .ixp text; skipped");
@@ -663,6 +664,12 @@ bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &d
     if (!expressionFromNode(node, fileId, sm, diag, e)) {
       ok = false;
       continue;
+    }
+    // The scene's trees together are bounded, not only each one.
+    fileNodes += ast::countNodes(e);
+    if (fileNodes > kMaxFileNodes) {
+      diag.error(node.loc, tooManyNodesMessage());
+      return false;
     }
     out.push_back(std::move(e));
   }

@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <deque>
 #include <optional>
+#include <utility>
 
 namespace rigc::frontend {
 
@@ -159,8 +161,8 @@ bool isBooleanLiteral(std::string_view name, bool &value) {
 
 class Parser {
 public:
-  Parser(std::vector<Token> tokens, DiagnosticEngine &diag)
-      : tokens_(std::move(tokens)), diag_(diag) {}
+  Parser(const TextSource &src, const SourceManager &sm, DiagnosticEngine &diag)
+      : lexer_(src, sm, diag), diag_(diag) {}
 
   /// program ::= statement* EOF
   void parseProgram(std::vector<StmtPtr> &out) {
@@ -170,32 +172,74 @@ public:
         advance();
         continue;
       }
-      size_t before = pos_;
+      size_t before = consumed_;
       if (!parseStatement(out))
         skipStatement();
-      if (pos_ == before) // never loop without progress
+      if (consumed_ == before) // never loop without progress
         advance();
     }
+  }
+
+  /// Reads the rest of the text, so that its lexical errors are reported
+  /// even when parsing stopped early (at the nesting limit). Past the node
+  /// limit the file is refused for its size: the rest is not read, so that
+  /// a 60 MB file is refused in the time its first 4 MB take.
+  void drainLexer() {
+    if (nodes_ > kMaxFileNodes)
+      return;
+    while (!at(TokenKind::EndOfFile))
+      advance();
   }
 
   bool failed() const { return failed_; }
 
 private:
-  std::vector<Token> tokens_;
+  // Tokens come from the lexer on demand and are dropped once passed: the
+  // parser holds the current one and one of lookahead, never the file's.
+  // A token needed after the parser moves on is kept as a copy.
+  Lexer lexer_;
+  std::deque<Token> window_; ///< the current token, then lookahead
   DiagnosticEngine &diag_;
-  size_t pos_ = 0;
+  size_t consumed_ = 0;      ///< tokens advanced past (for progress checks)
   unsigned depth_ = 0;
-  bool fatal_ = false;  ///< nesting limit hit: stop parsing altogether
+  size_t nodes_ = 0;    ///< AST nodes made so far (bounded by kMaxFileNodes)
+  bool fatal_ = false;  ///< nesting or size limit hit: stop parsing altogether
+  bool limitReported_ = false; ///< that error is out: no more parse errors
   bool failed_ = false;
 
-  const Token &tok(size_t ahead = 0) const {
-    return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)];
+  /// Every AST node is made here, so that one expression's tree, and the
+  /// memory it takes, stays under kMaxFileNodes. Past the limit the parse
+  /// stops (the node is still made, so the caller need not check).
+  /// The error points at the node that goes past the limit.
+  template <class Node, class... Args> std::unique_ptr<Node> make(Args &&...args) {
+    auto node = std::make_unique<Node>(std::forward<Args>(args)...);
+    if (++nodes_ > kMaxFileNodes && !fatal_) {
+      fatal_ = true;
+      failed_ = true;
+      if (!limitReported_)
+        diag_.error(node->loc, tooManyNodesMessage());
+      limitReported_ = true;
+    }
+    return node;
   }
-  bool at(TokenKind k) const { return tok().kind == k; }
-  const Token &advance() {
-    const Token &t = tok();
-    if (pos_ + 1 < tokens_.size())
-      ++pos_;
+
+  /// The token `ahead` places on (EndOfFile at and past the end).
+  const Token &tok(size_t ahead = 0) {
+    while (window_.size() <= ahead) {
+      if (!window_.empty() && window_.back().kind == TokenKind::EndOfFile)
+        return window_.back();
+      window_.push_back(lexer_.next());
+    }
+    return window_[ahead];
+  }
+  bool at(TokenKind k) { return tok().kind == k; }
+  /// Moves past the current token and returns it (EndOfFile stays current).
+  Token advance() {
+    Token t = tok();
+    if (t.kind != TokenKind::EndOfFile) {
+      window_.pop_front();
+      ++consumed_;
+    }
     return t;
   }
   bool accept(TokenKind k) {
@@ -207,7 +251,11 @@ private:
 
   void error(const Token &t, const std::string &message) {
     failed_ = true;
+    // After a limit stopped the parse, what follows is only its fallout.
+    if (limitReported_)
+      return;
     diag_.error(t.loc, message, t.length);
+    limitReported_ = fatal_;
   }
   bool expect(TokenKind k, const std::string &context) {
     if (accept(k))
@@ -282,6 +330,8 @@ private:
   bool expectSemicolon(const char *after) {
     if (accept(TokenKind::Semicolon) || at(TokenKind::EndOfFile))
       return true;
+    if (fatal_)
+      return false;
     error(tok(), std::string("expected ';' after ") + after + ", found " + found(tok()));
     return false;
   }
@@ -293,11 +343,11 @@ private:
     DepthGuard guard(*this);
     if (!guard.ok)
       return false;
-    const Token &t = tok();
+    const Token t = tok();
     switch (t.kind) {
     case TokenKind::Semicolon:
       advance();
-      out.push_back(std::make_unique<Stmt>(Stmt::Kind::Empty, t.loc));
+      out.push_back(make<Stmt>(Stmt::Kind::Empty, t.loc));
       return true;
     case TokenKind::LBrace:
       return parseBlock(out);
@@ -334,7 +384,7 @@ private:
 
   /// Diagnoses the MEL statements the runtime cannot run, by name.
   bool rejectUnsupportedStatement() {
-    const Token &t = tok();
+    const Token t = tok();
     std::string message;
     switch (t.kind) {
     case TokenKind::KwFor:
@@ -385,7 +435,7 @@ private:
 
   /// An identifier starting a statement: a MEL command or an unused call.
   bool rejectCommandStatement() {
-    const Token &t = tok();
+    const Token t = tok();
     if (tok(1).kind == TokenKind::LParen && !isMelCommand(t.text)) {
       ir::Op op;
       if (ir::lookupBuiltin(t.text, op))
@@ -405,13 +455,13 @@ private:
 
   /// block ::= '{' statement* '}'
   bool parseBlock(std::vector<StmtPtr> &out) {
-    const Token &open = advance();
-    auto block = std::make_unique<Stmt>(Stmt::Kind::Block, open.loc);
+    const Token open = advance();
+    auto block = make<Stmt>(Stmt::Kind::Block, open.loc);
     while (!fatal_ && !at(TokenKind::RBrace) && !at(TokenKind::EndOfFile)) {
-      size_t before = pos_;
+      size_t before = consumed_;
       if (!parseStatement(block->body))
         skipStatement();
-      if (pos_ == before)
+      if (consumed_ == before)
         advance();
     }
     if (fatal_)
@@ -435,7 +485,7 @@ private:
       return nullptr;
     if (parts.size() == 1)
       return std::move(parts.front());
-    auto block = std::make_unique<Stmt>(Stmt::Kind::Block, loc);
+    auto block = make<Stmt>(Stmt::Kind::Block, loc);
     block->body = std::move(parts);
     return block;
   }
@@ -443,8 +493,8 @@ private:
   /// ifstmt ::= 'if' '(' expr ')' statement ('else' statement)?
   /// (`else if` is an else branch holding an ifstmt.)
   bool parseIf(std::vector<StmtPtr> &out) {
-    const Token &ifTok = advance();
-    auto stmt = std::make_unique<Stmt>(Stmt::Kind::If, ifTok.loc);
+    const Token ifTok = advance();
+    auto stmt = make<Stmt>(Stmt::Kind::If, ifTok.loc);
     if (!expect(TokenKind::LParen, "after 'if'"))
       return false;
     stmt->cond = parseExpression();
@@ -465,7 +515,7 @@ private:
   /// decl ::= ('float' | 'int') declarator (',' declarator)* ';'
   /// declarator ::= local ('=' expr)?
   bool parseDecl(std::vector<StmtPtr> &out) {
-    const Token &typeTok = advance();
+    const Token typeTok = advance();
     ast::LocalType type = typeTok.kind == TokenKind::KwInt ? ast::LocalType::Int
                                                            : ast::LocalType::Float;
     do {
@@ -476,12 +526,12 @@ private:
       }
       if (rejectVectorComponent(tok()))
         return false;
-      const Token &name = advance();
+      const Token name = advance();
       if (at(TokenKind::LBracket)) {
         error(tok(), "array variables are not supported: the runtime computes scalars only");
         return false;
       }
-      auto decl = std::make_unique<Stmt>(Stmt::Kind::Decl, typeTok.loc);
+      auto decl = make<Stmt>(Stmt::Kind::Decl, typeTok.loc);
       decl->declType = type;
       decl->targetName = name.text;
       decl->targetLoc = name.loc;
@@ -503,8 +553,8 @@ private:
   bool parseAssignment(std::vector<StmtPtr> &out) {
     if (rejectVectorComponent(tok()))
       return false;
-    const Token &target = advance();
-    auto stmt = std::make_unique<Stmt>(Stmt::Kind::Assign, target.loc);
+    const Token target = advance();
+    auto stmt = make<Stmt>(Stmt::Kind::Assign, target.loc);
     stmt->targetLoc = target.loc;
     stmt->targetLength = target.length;
     if (target.kind == TokenKind::OutputRef) {
@@ -518,7 +568,7 @@ private:
       error(tok(), "array variables are not supported: the runtime computes scalars only");
       return false;
     }
-    const Token &opTok = tok();
+    const Token opTok = tok();
     std::optional<BinaryOp> compound;
     switch (opTok.kind) {
     case TokenKind::Assign: break;
@@ -529,7 +579,7 @@ private:
     case TokenKind::PlusPlus:
     case TokenKind::MinusMinus: {
       advance();
-      auto one = std::make_unique<Expr>(Expr::Kind::Number, opTok.loc);
+      auto one = make<Expr>(Expr::Kind::Number, opTok.loc);
       one->number = 1;
       one->isInt = true;
       stmt->value = combine(opTok.kind == TokenKind::PlusPlus ? BinaryOp::Add : BinaryOp::Sub,
@@ -558,7 +608,7 @@ private:
 
   /// The value a compound assignment reads from its target.
   ExprPtr targetAsValue(const Token &target) {
-    auto e = std::make_unique<Expr>(target.kind == TokenKind::OutputRef ? Expr::Kind::Output
+    auto e = make<Expr>(target.kind == TokenKind::OutputRef ? Expr::Kind::Output
                                     : target.kind == TokenKind::Plug    ? Expr::Kind::Plug
                                                                         : Expr::Kind::Local,
                                     target.loc);
@@ -570,7 +620,7 @@ private:
 
   /// Builds a binary node, enforcing kMaxTreeDepth.
   ExprPtr combine(BinaryOp op, const Token &opTok, ExprPtr lhs, ExprPtr rhs) {
-    auto e = std::make_unique<Expr>(Expr::Kind::Binary, lhs->loc);
+    auto e = make<Expr>(Expr::Kind::Binary, lhs->loc);
     e->binaryOp = op;
     e->opLoc = opTok.loc;
     e->length = lhs->length;
@@ -596,8 +646,8 @@ private:
     if (!guard.ok)
       return nullptr;
     ExprPtr lhs = parseUnary();
-    while (lhs) {
-      const Token &opTok = tok();
+    while (lhs && !fatal_) {
+      const Token opTok = tok();
       if (opTok.kind == TokenKind::Assign) {
         error(opTok, "'=' assigns and cannot be used inside an expression; write '==' to compare");
         return nullptr;
@@ -631,7 +681,7 @@ private:
         ExprPtr otherwise = parseExpr(rhsPower);
         if (!otherwise)
           return nullptr;
-        auto e = std::make_unique<Expr>(Expr::Kind::Ternary, lhs->loc);
+        auto e = make<Expr>(Expr::Kind::Ternary, lhs->loc);
         e->opLoc = opTok.loc;
         e->length = lhs->length;
         e->depth = 1 + std::max({lhs->depth, then->depth, otherwise->depth});
@@ -651,7 +701,7 @@ private:
 
   /// unary ::= ('-' | '+' | '!') unary | primary
   ExprPtr parseUnary() {
-    const Token &t = tok();
+    const Token t = tok();
     UnaryOp op;
     switch (t.kind) {
     case TokenKind::Minus: op = UnaryOp::Neg; break;
@@ -669,7 +719,7 @@ private:
     ExprPtr operand = parseExpr(kUnaryPower);
     if (!operand)
       return nullptr;
-    auto e = std::make_unique<Expr>(Expr::Kind::Unary, t.loc);
+    auto e = make<Expr>(Expr::Kind::Unary, t.loc);
     e->unaryOp = op;
     e->opLoc = t.loc;
     e->depth = operand->depth + 1;
@@ -680,9 +730,9 @@ private:
   /// primary ::= number | '.I[n]' | '.O[n]' | plug | local | call | boolean
   ///           | '(' expr ')'
   ExprPtr parsePrimary() {
-    const Token &t = tok();
+    const Token t = tok();
     auto leaf = [&](Expr::Kind kind) {
-      auto e = std::make_unique<Expr>(kind, t.loc);
+      auto e = make<Expr>(kind, t.loc);
       e->length = t.length;
       advance();
       return e;
@@ -729,7 +779,7 @@ private:
       // The scene time is an input like any other: the caller supplies the
       // plugs `time` (seconds) and `frame` (docs/language.md, "Time").
       advance();
-      auto e = std::make_unique<Expr>(Expr::Kind::Plug, t.loc);
+      auto e = make<Expr>(Expr::Kind::Plug, t.loc);
       e->name = t.kind == TokenKind::KwTime ? "time" : "frame";
       e->isTimeKeyword = true;
       e->length = static_cast<unsigned>(t.text.size());
@@ -767,11 +817,11 @@ private:
   /// call ::= identifier '(' (expr (',' expr)*)? ')'
   /// boolean ::= 'true' | 'false' | 'on' | 'off' | 'yes' | 'no'
   ExprPtr parseIdentifier() {
-    const Token &name = tok();
+    const Token name = tok();
     bool boolValue;
     if (tok(1).kind != TokenKind::LParen) {
       if (isBooleanLiteral(name.text, boolValue)) {
-        auto e = std::make_unique<Expr>(Expr::Kind::Number, name.loc);
+        auto e = make<Expr>(Expr::Kind::Number, name.loc);
         e->number = boolValue ? 1 : 0;
         e->isInt = true;
         e->length = name.length;
@@ -790,7 +840,7 @@ private:
       reportUnknownFunction(name);
       return nullptr;
     }
-    auto call = std::make_unique<Expr>(Expr::Kind::Call, name.loc);
+    auto call = make<Expr>(Expr::Kind::Call, name.loc);
     call->name = name.text;
     call->length = name.length;
     advance(); // name
@@ -800,7 +850,7 @@ private:
         ExprPtr arg = parseExpression();
         if (!arg)
           return nullptr;
-        call->depth = std::max(call->depth, arg->depth + 1);
+        call->depth = std::max(call->depth, static_cast<uint16_t>(arg->depth + 1));
         call->operands.push_back(std::move(arg));
       } while (accept(TokenKind::Comma));
     }
@@ -854,6 +904,12 @@ private:
 
 } // namespace
 
+std::string tooManyNodesMessage() {
+  return "too much expression text: more than " + std::to_string(kMaxFileNodes) +
+         " operations, operands and statements in one file (a Maya expression node has a few "
+         "hundred at most); split it into several files";
+}
+
 std::string builtinParameters(std::string_view name, unsigned arity) {
   for (const BuiltinParams &b : kBuiltinParams)
     if (name == b.name)
@@ -869,8 +925,9 @@ std::string builtinParameters(std::string_view name, unsigned arity) {
 bool parseStatements(const TextSource &src, const SourceManager &sm, DiagnosticEngine &diag,
                      std::vector<StmtPtr> &out) {
   unsigned errorsBefore = diag.errorCount();
-  Parser parser(tokenize(src, sm, diag), diag);
+  Parser parser(src, sm, diag);
   parser.parseProgram(out);
+  parser.drainLexer();
   return !parser.failed() && diag.errorCount() == errorsBefore;
 }
 

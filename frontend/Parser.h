@@ -15,6 +15,7 @@
 #include "frontend/AST.h"
 #include "frontend/Lexer.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace rigc::frontend {
@@ -24,6 +25,16 @@ constexpr unsigned kMaxNestingDepth = 200;
 /// Height of an expression tree (long left-associative chains such as
 /// `a+b+c+...` are built without recursion but later walked recursively).
 constexpr unsigned kMaxTreeDepth = 2000;
+/// AST nodes (operations, operands, statements) read from one file, all its
+/// expressions together: 2^22, 4 MB of the densest text (`;;;...`, `1+1+...`)
+/// or about 24 MB of typical rig text, where the seed's largest expression has
+/// 77 nodes. The parser enforces it per expression and the readers per file;
+/// it bounds the tree one file can grow, and so the compiler's memory: at most
+/// about 0.8 GB for any file (docs/reliability.md, "Memory").
+constexpr size_t kMaxFileNodes = size_t(1) << 22;
+
+/// The message for a file past kMaxFileNodes.
+std::string tooManyNodesMessage();
 
 /// Tokenizes and parses `src`, appending its statements to `out`. Returns
 /// false when any error (lexical or syntactic) was diagnosed.

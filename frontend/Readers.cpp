@@ -482,6 +482,7 @@ bool readXmlBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
   std::string stem = fileStem(sm.name(fileId));
   bool ok = true;
   unsigned found = 0;
+  size_t fileNodes = 0;
 
   // Pre-order walk of every element, without recursion.
   const tinyxml2::XMLElement *el = doc.RootElement();
@@ -501,8 +502,16 @@ bool readXmlBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &diag,
         haveRaw = scanAttributes(text, rawTags[nextRawTag], rawAttrs);
         ++nextRawTag;
       }
+      size_t before = out.size();
       ok &= readXmlExpression(el, elLoc, haveRaw ? &rawAttrs : nullptr, fileId, sm, diag,
                               stem, takenNames, out);
+      // The file's trees together are bounded too, not only each one.
+      if (out.size() > before)
+        fileNodes += ast::countNodes(out.back());
+      if (fileNodes > kMaxFileNodes) {
+        diag.error(elLoc, tooManyNodesMessage());
+        return false;
+      }
     }
     // Next element in document order.
     if (const tinyxml2::XMLElement *child = el->FirstChildElement()) {

@@ -57,12 +57,14 @@ bool isCommutative(Op op);
 using ValueId = uint32_t;
 constexpr ValueId kNoValue = ~0u;
 
+// The fields are ordered so that no padding falls between them (48 bytes
+// instead of 56): a function is mostly its instructions.
 struct Instr {
   Op op = Op::Const;
   float imm = 0.0f;        ///< Const: the value
   uint32_t index = 0;      ///< Input: the input index (.I[index])
-  std::vector<ValueId> operands;
   SourceLoc loc;           ///< where the frontend built it from, if known
+  std::vector<ValueId> operands;
 };
 
 struct InputDecl {

@@ -18,24 +18,29 @@ namespace rigc::tools {
 
 bool loadExpressionFiles(const std::vector<std::string> &paths, SourceManager &sm,
                          DiagnosticEngine &diag, ir::Module &module) {
-  std::vector<ast::Expression> expressions;
-  bool ok = true;
-  for (const std::string &path : paths)
-    ok &= frontend::readFile(path, sm, diag, expressions);
-  if (!ok || diag.errorCount() != 0)
-    return false;
+  // One file at a time: its trees are lowered (and freed) before the next
+  // file is read, so only one file's AST is ever in memory with the IR.
+  // After a read error nothing more is lowered, but every file is still
+  // read, so one run reports every file's errors.
+  bool readOk = true, ok = true;
   ir::UniqueNames used;
-  for (const ast::Expression &e : expressions) {
-    ir::Function f;
-    if (!frontend::lowerToIR(e, diag, f)) {
-      ok = false;
+  for (const std::string &path : paths) {
+    std::vector<ast::Expression> expressions;
+    readOk &= frontend::readFile(path, sm, diag, expressions) && diag.errorCount() == 0;
+    if (!readOk)
       continue;
+    for (ast::Expression &e : expressions) {
+      ir::Function f;
+      if (!frontend::lowerToIR(std::move(e), diag, f)) {
+        ok = false;
+        continue;
+      }
+      // Names must be unique across files too: the IR and every emitter key on them.
+      f.name = used.make(f.name.empty() ? std::string("expr") : f.name);
+      module.functions.push_back(std::move(f));
     }
-    // Names must be unique across files too: the IR and every emitter key on them.
-    f.name = used.make(f.name.empty() ? std::string("expr") : f.name);
-    module.functions.push_back(std::move(f));
   }
-  if (!ok || diag.errorCount() != 0)
+  if (!readOk || !ok || diag.errorCount() != 0)
     return false;
   return ir::verify(module, diag);
 }
