@@ -84,6 +84,7 @@ add_dependencies(rigc-bench rigc-bench-job-workloads rigc)
 target_sources(rigc-bench PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/JobBench.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/CompileBench.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/GrowthBench.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/AllocCounter.cpp)
 target_compile_definitions(rigc-bench PRIVATE
   RIGC_JOB_CHARACTER_RIGC="${character_rigc}"
