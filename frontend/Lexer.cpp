@@ -149,7 +149,8 @@ public:
   Token next() {
     for (;;) {
       skipSpaceAndComments();
-      if (pos_ >= text_.size()) {
+      // Past the error limit nothing more is printed: stop reading.
+      if (pos_ >= text_.size() || diag_.stopped()) {
         Token eof;
         eof.kind = TokenKind::EndOfFile;
         eof.loc = locAt(text_.size());
@@ -314,7 +315,7 @@ private:
                          "3.4028235e38");
       t.number = 0;
     } else if (t.number != 0 && static_cast<float>(t.number) == 0.0f) {
-      diag_.warning(locAt(begin), "number '" + t.text + "' is below the smallest float32 "
+      diag_.warning(Warning::FloatUnderflow, locAt(begin), "number '" + t.text + "' is below the smallest float32 "
                                   "(1.4e-45) and reads as 0", rawLength(begin, pos_));
     }
   }

@@ -294,7 +294,7 @@ private:
               s.targetLength);
         diag_.note(var.declLoc, "previous declaration is here");
       } else {
-        diag_.warning(s.targetLoc, "redeclaration of '" + s.targetName + "'; this is an "
+        diag_.warning(Warning::Redeclaration, s.targetLoc, "redeclaration of '" + s.targetName + "'; this is an "
                                    "assignment to the existing variable", s.targetLength);
       }
       assign(VarRef{false, static_cast<uint32_t>(slot)}, value);
@@ -476,9 +476,10 @@ private:
       // idiv on them (a cast of 1e20 to an integer type printed
       // -9223372036854775808).
       const float fa = static_cast<float>(a), fb = static_cast<float>(b);
-      diag_.warning(e.opLoc, "integer division " + ir::formatFloat(fa) + "/" + ir::formatFloat(fb) +
-                                 " is " + ir::formatFloat(sem::idiv(fa, fb)) + " in MEL; write " +
-                                 floatLiteral(fa) + "/" + ir::formatFloat(fb) + " for a fraction");
+      diag_.warning(Warning::IntegerDivision, e.opLoc,
+                    "integer division " + ir::formatFloat(fa) + "/" + ir::formatFloat(fb) + " is " +
+                        ir::formatFloat(sem::idiv(fa, fb)) + " in MEL; write " + floatLiteral(fa) +
+                        "/" + ir::formatFloat(fb) + " for a fraction");
     }
     Typed l = lowerExpr(lhsExpr);
     Typed r = lowerExpr(rhsExpr);

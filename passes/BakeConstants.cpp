@@ -48,7 +48,7 @@ public:
       float result = ir::evaluateOp(in.op, values);
       if (!std::isfinite(result) &&
           std::all_of(values.begin(), values.end(), [](float v) { return std::isfinite(v); }))
-        ctx.warn(in.loc, "constant " + describe(in.op, values) + " is " + ir::formatFloat(result) +
+        ctx.warn(Warning::ConstantOverflow, in.loc, "constant " + describe(in.op, values) + " is " + ir::formatFloat(result) +
                              " in float32");
       return rw.constant(result, in.loc);
     });
