@@ -128,71 +128,74 @@ private:
 constexpr uint64_t kMaxCountedNodes = 1000000000000; // 10^12
 constexpr uint64_t kSaturate = kMaxCountedNodes + 1;
 
-/// Checks the IR the walk relies on and measures the tree below `root`:
-/// nodes (leaves counted once; kSaturate when more than kMaxCountedNodes)
-/// and depth, as the encoding will have them.
-bool measure(const ir::Function &f, ir::ValueId root, uint64_t &nodes, unsigned &depth,
-             std::string &error) {
-  std::vector<uint64_t> size(root + 1, 0);
-  std::vector<unsigned> height(root + 1, 0);
-  for (ir::ValueId v = 0; v <= root; ++v) {
-    const ir::Instr &in = f.at(v);
-    if (unsigned(in.op) >= ir::kNumOps || in.operands.size() != ir::arity(in.op)) {
-      error = "%" + std::to_string(v) + " is malformed (unknown op or wrong operand count)";
-      return false;
-    }
-    for (ir::ValueId o : in.operands)
-      if (o >= v) {
-        error = "%" + std::to_string(v) + " uses %" + std::to_string(o) + ", not an earlier value";
-        return false;
-      }
-    // A select absorbs a comparison condition: its operands are the comparison's two
-    // plus then/else, and the comparison node itself disappears.
-    uint64_t s = 1;
-    unsigned h = 0;
-    auto addChild = [&](ir::ValueId c) {
-      s = std::min(kSaturate, s + size[c]);
-      h = std::max(h, height[c]);
-    };
-    if (in.op == ir::Op::Select && fusesIntoSelect(f, in.operands[0])) {
-      const ir::Instr &cmp = f.at(in.operands[0]);
-      for (ir::ValueId c : {cmp.operands[0], cmp.operands[1], in.operands[1], in.operands[2]})
-        addChild(c);
-    } else {
-      for (ir::ValueId c : in.operands)
-        addChild(c);
-    }
-    size[v] = s;
-    height[v] = h + 1;
-  }
-  nodes = size[root];
-  depth = height[root];
-  return true;
-}
-
 /// The distinct constants (by bits) of the tree below `root`: the size of
-/// its constant table. Linear: one backward sweep marks what the root
-/// reaches (operands come before their users).
+/// its constant table. A walk of the DAG below the root, each value once, so
+/// it costs no more than the code the output's encoding will write.
 size_t distinctConstants(const ir::Function &f, ir::ValueId root) {
-  std::vector<uint8_t> reached(root + 1, 0);
-  reached[root] = 1;
+  std::unordered_set<ir::ValueId> seen{root};
+  std::vector<ir::ValueId> work{root};
   std::unordered_set<uint32_t> bits;
-  for (ir::ValueId v = root + 1; v-- > 0;) {
-    if (!reached[v])
-      continue;
-    const ir::Instr &in = f.at(v);
+  while (!work.empty()) {
+    const ir::Instr &in = f.at(work.back());
+    work.pop_back();
     if (in.op == ir::Op::Const)
       bits.insert(std::bit_cast<uint32_t>(in.imm));
     for (ir::ValueId o : in.operands)
-      reached[o] = 1;
+      if (seen.insert(o).second)
+        work.push_back(o);
   }
   return bits.size();
 }
 
 } // namespace
 
-bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression &out,
-                  std::string &error) {
+/// Checks the IR the walk relies on and measures each value's tree as the
+/// encoding will have it: nodes (leaves counted once; kSaturate when more
+/// than kMaxCountedNodes) and depth.
+/// Values are measured in body order, once for all the function's outputs
+/// and only as far as the latest output needs: measuring up to each root
+/// again made a function with n outputs cost n times its body.
+bool FunctionEncoder::measureUpTo(ir::ValueId root, std::string &error) {
+  if (!malformed_.empty() && root >= malformedAt_) {
+    error = malformed_;
+    return false;
+  }
+  for (ir::ValueId v = static_cast<ir::ValueId>(size_.size()); v <= root; ++v) {
+    const ir::Instr &in = f_.at(v);
+    if (unsigned(in.op) >= ir::kNumOps || in.operands.size() != ir::arity(in.op))
+      malformed_ = "%" + std::to_string(v) + " is malformed (unknown op or wrong operand count)";
+    for (ir::ValueId o : in.operands)
+      if (malformed_.empty() && o >= v)
+        malformed_ = "%" + std::to_string(v) + " uses %" + std::to_string(o) + ", not an earlier value";
+    if (!malformed_.empty()) {
+      malformedAt_ = v;
+      error = malformed_;
+      return false;
+    }
+    // A select absorbs a comparison condition: its operands are the comparison's two
+    // plus then/else, and the comparison node itself disappears.
+    uint64_t s = 1;
+    unsigned h = 0;
+    auto addChild = [&](ir::ValueId c) {
+      s = std::min(kSaturate, s + size_[c]);
+      h = std::max(h, height_[c]);
+    };
+    if (in.op == ir::Op::Select && fusesIntoSelect(f_, in.operands[0])) {
+      const ir::Instr &cmp = f_.at(in.operands[0]);
+      for (ir::ValueId c : {cmp.operands[0], cmp.operands[1], in.operands[1], in.operands[2]})
+        addChild(c);
+    } else {
+      for (ir::ValueId c : in.operands)
+        addChild(c);
+    }
+    size_.push_back(s);
+    height_.push_back(h + 1);
+  }
+  return true;
+}
+
+bool FunctionEncoder::encode(unsigned outputIndex, EncodedExpression &out, std::string &error) {
+  const ir::Function &f = f_;
   out = EncodedExpression();
   // Built only for an error: the success path makes no message strings.
   auto where = [&f] { return "expression '@" + f.name + "'"; };
@@ -210,12 +213,12 @@ bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression
             std::to_string(format::kMaxLeafIndex) + " fit in one expression";
     return false;
   }
-  uint64_t nodes = 0;
-  unsigned depth = 0;
-  if (!measure(f, o.value, nodes, depth, error)) {
+  if (!measureUpTo(o.value, error)) {
     error = where() + ": " + error;
     return false;
   }
+  const uint64_t nodes = size_[o.value];
+  const unsigned depth = height_[o.value];
   if (nodes > format::kMaxCodeLength) {
     const std::string count = nodes > kMaxCountedNodes
                                   ? "more than " + std::to_string(kMaxCountedNodes)
@@ -226,7 +229,7 @@ bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression
     return false;
   }
   // Before the walk, so the message has the table's size, not the first
-  // index past it.
+  // index past it. Only for a tree that fits: its DAG is then small.
   if (const size_t constants = distinctConstants(f, o.value); constants > format::kMaxLeafIndex) {
     error = where() + ": output " + std::to_string(outputIndex) + " uses " +
             std::to_string(constants) + " distinct constants; at most " +
@@ -258,6 +261,11 @@ bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression
     return false;
   }
   return true;
+}
+
+bool encodeOutput(const ir::Function &f, unsigned outputIndex, EncodedExpression &out,
+                  std::string &error) {
+  return FunctionEncoder(f).encode(outputIndex, out, error);
 }
 
 } // namespace rigc::backend

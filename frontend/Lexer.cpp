@@ -9,9 +9,12 @@
 //===----------------------------------------------------------------------===//
 #include "frontend/Lexer.h"
 
+#include "support/Float32.h"
+
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -131,33 +134,32 @@ bool isIdentStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) |
 bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-class Scanner {
+} // namespace
+
+class Lexer::Scanner {
 public:
   Scanner(const TextSource &src, const SourceManager &sm, DiagnosticEngine &diag)
-      : src_(src), text_(src.text), sm_(sm), diag_(diag) {}
-
-  std::vector<Token> run() {
-    std::vector<Token> tokens;
-    // Tokens average several characters with their spacing; one guess up
-    // front saves most of the regrowth (each regrowth moves every token).
-    tokens.reserve(text_.size() / 4 + 1);
+      : src_(src), text_(src.text), sm_(sm), diag_(diag) {
     // A UTF-8 byte order mark is not part of the expression.
     if (text_.substr(0, 3) == "\xEF\xBB\xBF")
       pos_ = 3;
+  }
+
+  /// The next token; EndOfFile at the end, and again on every later call.
+  Token next() {
     for (;;) {
       skipSpaceAndComments();
       // Past the error limit nothing more is printed: stop reading.
-      if (pos_ >= text_.size() || diag_.stopped())
-        break;
+      if (pos_ >= text_.size() || diag_.stopped()) {
+        Token eof;
+        eof.kind = TokenKind::EndOfFile;
+        eof.loc = locAt(text_.size());
+        return eof;
+      }
       Token t;
       if (scanToken(t))
-        tokens.push_back(std::move(t));
+        return t;
     }
-    Token eof;
-    eof.kind = TokenKind::EndOfFile;
-    eof.loc = locAt(text_.size());
-    tokens.push_back(eof);
-    return tokens;
   }
 
 private:
@@ -298,7 +300,24 @@ private:
     t = make(TokenKind::Number, begin);
     t.number = std::strtod(t.text.c_str(), nullptr);
     t.isInt = isInt;
+    checkFloat32Range(t, begin);
     return true;
+  }
+
+  /// The runtime holds every number in float32: a literal past its range
+  /// would silently become infinity (an error), one too small for its
+  /// smallest subnormal becomes 0 (a warning: `1e-50` meaning "tiny" is
+  /// harmless, but it is not what was written). The token stays, so the
+  /// parser goes on without a second error.
+  void checkFloat32Range(Token &t, size_t begin) {
+    if (!fitsFloat32(t.number)) {
+      error(begin, pos_, "number '" + t.text + "' is out of range: the largest float32 is "
+                         "3.4028235e38");
+      t.number = 0;
+    } else if (t.number != 0 && static_cast<float>(t.number) == 0.0f) {
+      diag_.warning(Warning::FloatUnderflow, locAt(begin), "number '" + t.text + "' is below the smallest float32 "
+                                  "(1.4e-45) and reads as 0", rawLength(begin, pos_));
+    }
   }
 
   /// plugindex ::= '.I' '[' digits ']' | '.O' '[' digits ']'
@@ -427,11 +446,20 @@ private:
   }
 };
 
-} // namespace
+Lexer::Lexer(const TextSource &src, const SourceManager &sm, DiagnosticEngine &diag)
+    : scanner_(std::make_unique<Scanner>(src, sm, diag)) {}
+Lexer::~Lexer() = default;
+
+Token Lexer::next() { return scanner_->next(); }
 
 std::vector<Token> tokenize(const TextSource &src, const SourceManager &sm,
                             DiagnosticEngine &diag) {
-  return Scanner(src, sm, diag).run();
+  std::vector<Token> tokens;
+  Lexer lexer(src, sm, diag);
+  do
+    tokens.push_back(lexer.next());
+  while (tokens.back().kind != TokenKind::EndOfFile);
+  return tokens;
 }
 
 } // namespace rigc::frontend

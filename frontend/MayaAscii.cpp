@@ -951,6 +951,7 @@ bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &d
   if (!scanMayaAscii(fileId, sm, diag, nodes))
     return false;
   bool ok = true;
+  size_t fileNodes = 0;
   unsigned withText = 0;
   for (MayaExpressionNode &node : nodes) {
     if (!node.hasIxp) {
@@ -962,6 +963,12 @@ bool readMayaAsciiBuffer(uint32_t fileId, SourceManager &sm, DiagnosticEngine &d
     if (!expressionFromNode(node, fileId, sm, diag, e)) {
       ok = false;
       continue;
+    }
+    // The scene's trees together are bounded, not only each one.
+    fileNodes += ast::countNodes(e);
+    if (fileNodes > kMaxFileNodes) {
+      diag.error(node.loc, tooManyNodesMessage());
+      return false;
     }
     out.push_back(std::move(e));
   }

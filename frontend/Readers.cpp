@@ -27,6 +27,7 @@
 #include "frontend/Parser.h"
 #include "frontend/XmlWalk.h"
 #include "rigc/PlugName.h"
+#include "support/Float32.h"
 
 #include <tinyxml2.h>
 
@@ -83,15 +84,6 @@ template <class Fn> void forEachStmt(Stmt &s, const Fn &fn) {
 std::string fileStem(const std::string &path) {
   std::string stem = std::filesystem::path(path).stem().string();
   return stem.empty() ? "expr" : stem;
-}
-
-/// Makes `name` unique among `taken` with a `_2`, `_3`... suffix.
-std::string uniqueName(std::string name, std::unordered_set<std::string> &taken) {
-  std::string candidate = name;
-  for (unsigned n = 2; taken.count(candidate); ++n)
-    candidate = name + "_" + std::to_string(n);
-  taken.insert(candidate);
-  return candidate;
 }
 
 /// The default name: the first named output plug, else `fallback`.
@@ -189,6 +181,13 @@ bool parseInit(const char *text, SourceLoc loc, DiagnosticEngine &diag,
       diag.error(loc, "invalid number '" + word + "' in the 'init' attribute");
       return false;
     }
+    // strtod also reads "inf", "nan" and 1e39, which a float32 output
+    // cannot start at: the engine would see infinity or NaN.
+    if (!fitsFloat32(v)) {
+      diag.error(loc, "init value '" + word + "' is not a finite float32 number (at most "
+                      "3.4028235e38 in magnitude)");
+      return false;
+    }
     values.push_back(v);
   }
   return true;
@@ -223,7 +222,8 @@ struct XmlFile {
   DiagnosticEngine &diag;
   const std::string &normalized; ///< the text tinyxml2 read (lone CRs made LFs; same offsets)
   std::string stem;
-  std::unordered_set<std::string> takenNames;
+  ir::UniqueNames takenNames;
+  size_t nodes = 0; ///< AST nodes of the expressions read so far (kMaxFileNodes)
 };
 
 /// Decodes every attribute of `raw` and checks each against tinyxml2's value
@@ -372,10 +372,8 @@ bool readXmlExpression(XmlFile &f, const tinyxml2::XMLElement *el, const XmlRawE
     }
   }
   const XmlValue *id = values.find("id");
-  e.name = uniqueName(id && !id->text.empty()
-                          ? ir::sanitizeName(id->text)
-                          : defaultName(e, f.stem),
-                      f.takenNames);
+  e.name = f.takenNames.make(id && !id->text.empty() ? ir::sanitizeName(id->text)
+                                                     : defaultName(e, f.stem));
   out.push_back(std::move(e));
   return ok;
 }
@@ -402,7 +400,15 @@ bool readXmlElements(XmlFile &f, const tinyxml2::XMLDocument &doc,
     ++next;
     if (std::string_view(el->Name()) == "expression") {
       ++found;
+      size_t before = out.size();
       ok &= readXmlExpression(f, el, *r, out);
+      // The file's trees together are bounded too, not only each one.
+      if (out.size() > before)
+        f.nodes += ast::countNodes(out.back());
+      if (f.nodes > kMaxFileNodes) {
+        f.diag.error(f.sm.locForOffset(f.fileId, r->begin), tooManyNodesMessage());
+        return false;
+      }
     }
     // Next element in document order, without recursion.
     if (const tinyxml2::XMLElement *child = el->FirstChildElement()) {

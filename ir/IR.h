@@ -19,6 +19,8 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace rigc::ir {
@@ -55,12 +57,14 @@ bool isCommutative(Op op);
 using ValueId = uint32_t;
 constexpr ValueId kNoValue = ~0u;
 
+// The fields are ordered so that no padding falls between them (48 bytes
+// instead of 56): a function is mostly its instructions.
 struct Instr {
   Op op = Op::Const;
   float imm = 0.0f;        ///< Const: the value
   uint32_t index = 0;      ///< Input: the input index (.I[index])
-  std::vector<ValueId> operands;
   SourceLoc loc;           ///< where the frontend built it from, if known
+  std::vector<ValueId> operands;
 };
 
 struct InputDecl {
@@ -110,5 +114,18 @@ bool structurallyEqual(const Function &f, ValueId a, ValueId b);
 
 /// Makes a name usable as an IR function name: [A-Za-z0-9_] only.
 std::string sanitizeName(std::string_view plug);
+
+/// Hands out names unique among those handed out so far: a name taken
+/// already gets the first free `_2`, `_3`, ... suffix. The next suffix to try
+/// is remembered per name, so n expressions with one name cost O(n) lookups,
+/// not the O(n^2) of probing from `_2` each time.
+class UniqueNames {
+public:
+  std::string make(const std::string &name);
+
+private:
+  std::unordered_set<std::string> taken_;
+  std::unordered_map<std::string, unsigned> nextSuffix_;
+};
 
 } // namespace rigc::ir

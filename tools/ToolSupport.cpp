@@ -17,8 +17,11 @@ namespace rigc::tools {
 bool loadExpressionFiles(const std::vector<std::string> &paths, SourceManager &sm,
                          DiagnosticEngine &diag, ir::Module &module,
                          const frontend::ReadOptions &options) {
+  // One file at a time: its trees are lowered (and freed, statement by
+  // statement) before the next file is read, so only one file's AST is ever
+  // in memory with the IR (docs/reliability.md, "Memory").
   bool ok = true;
-  std::set<std::string> used;
+  ir::UniqueNames used;
   for (const std::string &path : paths) {
     if (diag.stopped())
       return false;
@@ -31,21 +34,16 @@ bool loadExpressionFiles(const std::vector<std::string> &paths, SourceManager &s
     // errors would mostly follow from the statements the parser skipped,
     // so they are muted, and its functions are not kept.
     diag.setErrorsMuted(!readOk);
-    for (const ast::Expression &e : expressions) {
+    for (ast::Expression &e : expressions) {
       if (diag.stopped())
         break;
       ir::Function f;
-      bool lowered = frontend::lowerToIR(e, diag, f);
+      bool lowered = frontend::lowerToIR(std::move(e), diag, f);
       ok &= lowered;
       if (!lowered || !readOk)
         continue;
       // Names must be unique across files too: the IR and every emitter key on them.
-      std::string base = f.name.empty() ? std::string("expr") : f.name;
-      std::string name = base;
-      for (unsigned n = 2; used.count(name); ++n)
-        name = base + "_" + std::to_string(n);
-      used.insert(name);
-      f.name = name;
+      f.name = used.make(f.name.empty() ? std::string("expr") : f.name);
       module.functions.push_back(std::move(f));
     }
     diag.setErrorsMuted(false);
