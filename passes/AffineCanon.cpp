@@ -94,40 +94,60 @@ private:
   ValueId build(const Linear &lin, Rewriter &rw, SourceLoc loc) const;
 };
 
-void AffineCanonicalize::collect(ValueId v, double s, bool isRoot, Linear &lin,
+void AffineCanonicalize::collect(ValueId root, double rootScale, bool rootIsRoot, Linear &lin,
                                  const Rewriter &rw, std::vector<ValueId> &tree) const {
-  const ir::Instr &in = old_->at(v);
-  if (in.op == Op::Const) {
-    lin.k0 += s * in.imm;
-    return;
+  // An explicit stack, not recursion: a chain of locals (`$a = $a * 1.5 +
+  // B.tz;` 45000 times) makes a tree as deep as the file is long, and the
+  // call stack overflowed. Children are pushed last first, so the values are
+  // visited in the order the recursion visited them (preorder, left first)
+  // and the sums in `lin` are added in the same order.
+  struct Item {
+    ValueId v;
+    double s;
+    bool isRoot;
+  };
+  std::vector<Item> stack{{root, rootScale, rootIsRoot}};
+  while (!stack.empty()) {
+    const auto [v, s, isRoot] = stack.back();
+    stack.pop_back();
+    const ir::Instr &in = old_->at(v);
+    if (in.op == Op::Const) {
+      lin.k0 += s * in.imm;
+      continue;
+    }
+    if (!isRoot && !isInternal(v)) {
+      auto key = in.op == Op::Input ? std::make_pair(0, in.index) : std::make_pair(1, v);
+      auto &term = lin.terms[key];
+      term.first = rw.lookup(v);
+      term.second += s;
+      continue;
+    }
+    if (!std::isfinite(s))
+      lin.ok = false;
+    tree.push_back(v);
+    const auto &o = in.operands;
+    auto k = [&](ValueId c) { return static_cast<double>(old_->at(c).imm); };
+    // visit(a, sa, b, sb): a's subtree, then b's.
+    auto visit = [&](ValueId a, double sa, ValueId b, double sb) {
+      stack.push_back({b, sb, false});
+      stack.push_back({a, sa, false});
+    };
+    switch (in.op) {
+    case Op::Add: visit(o[0], s, o[1], s); break;
+    case Op::Sub: visit(o[0], s, o[1], -s); break;
+    case Op::Neg: stack.push_back({o[0], -s, false}); break;
+    case Op::Div: stack.push_back({o[0], s / k(o[1]), false}); break;
+    default: { // mul, madd, msub, nmsub with a constant factor
+      int c = constantFactor(*old_, in);
+      double product = s * k(o[c]);
+      ValueId x = o[1 - c];
+      if (in.op == Op::Mul) stack.push_back({x, product, false});
+      if (in.op == Op::MAdd) visit(x, product, o[2], s);
+      if (in.op == Op::MSub) visit(x, product, o[2], -s);
+      if (in.op == Op::NMSub) visit(o[2], s, x, -product);
+    }
+    }
   }
-  if (!isRoot && !isInternal(v)) {
-    auto key = in.op == Op::Input ? std::make_pair(0, in.index) : std::make_pair(1, v);
-    auto &term = lin.terms[key];
-    term.first = rw.lookup(v);
-    term.second += s;
-    return;
-  }
-  tree.push_back(v);
-  const auto &o = in.operands;
-  auto k = [&](ValueId c) { return static_cast<double>(old_->at(c).imm); };
-  switch (in.op) {
-  case Op::Add: collect(o[0], s, false, lin, rw, tree); collect(o[1], s, false, lin, rw, tree); break;
-  case Op::Sub: collect(o[0], s, false, lin, rw, tree); collect(o[1], -s, false, lin, rw, tree); break;
-  case Op::Neg: collect(o[0], -s, false, lin, rw, tree); break;
-  case Op::Div: collect(o[0], s / k(o[1]), false, lin, rw, tree); break;
-  default: { // mul, madd, msub, nmsub with a constant factor
-    int c = constantFactor(*old_, in);
-    double product = s * k(o[c]);
-    ValueId x = o[1 - c];
-    if (in.op == Op::Mul) collect(x, product, false, lin, rw, tree);
-    if (in.op == Op::MAdd) { collect(x, product, false, lin, rw, tree); collect(o[2], s, false, lin, rw, tree); }
-    if (in.op == Op::MSub) { collect(x, product, false, lin, rw, tree); collect(o[2], -s, false, lin, rw, tree); }
-    if (in.op == Op::NMSub) { collect(o[2], s, false, lin, rw, tree); collect(x, -product, false, lin, rw, tree); }
-  }
-  }
-  if (!std::isfinite(s))
-    lin.ok = false;
 }
 
 /// Instructions after fuse-madd: one per op, less one per add/sub that can
@@ -157,20 +177,32 @@ unsigned AffineCanonicalize::fusedCost(const InstrAt &at, const std::vector<Valu
 }
 
 /// Whether the old tree at `oldId` is already the tree built at `newId`.
-bool AffineCanonicalize::sameShape(ValueId oldId, ValueId newId, const Rewriter &rw) const {
-  const ir::Instr &a = old_->at(oldId);
-  const ir::Instr &b = rw.at(newId);
-  if (a.op == Op::Const)
-    return b.op == Op::Const && std::memcmp(&a.imm, &b.imm, sizeof(float)) == 0;
-  // Outside the tree only identity counts (and recursing there could
-  // follow every path of a shared DAG).
-  if (!isTreeNode(oldId))
-    return rw.lookup(oldId) == newId;
-  if (a.op != b.op || a.op == Op::Input || a.operands.size() != b.operands.size())
-    return false;
-  for (size_t i = 0; i < a.operands.size(); ++i)
-    if (!sameShape(a.operands[i], b.operands[i], rw))
+bool AffineCanonicalize::sameShape(ValueId oldRoot, ValueId newRoot, const Rewriter &rw) const {
+  // A stack of pairs still to compare, not recursion: a tree can be as deep
+  // as its file is long (see collect).
+  std::vector<std::pair<ValueId, ValueId>> pending{{oldRoot, newRoot}};
+  while (!pending.empty()) {
+    const auto [oldId, newId] = pending.back();
+    pending.pop_back();
+    const ir::Instr &a = old_->at(oldId);
+    const ir::Instr &b = rw.at(newId);
+    if (a.op == Op::Const) {
+      if (b.op != Op::Const || std::memcmp(&a.imm, &b.imm, sizeof(float)) != 0)
+        return false;
+      continue;
+    }
+    // Outside the tree only identity counts (and following operands there
+    // could walk every path of a shared DAG).
+    if (!isTreeNode(oldId)) {
+      if (rw.lookup(oldId) != newId)
+        return false;
+      continue;
+    }
+    if (a.op != b.op || a.op == Op::Input || a.operands.size() != b.operands.size())
       return false;
+    for (size_t i = 0; i < a.operands.size(); ++i)
+      pending.emplace_back(a.operands[i], b.operands[i]);
+  }
   return true;
 }
 
