@@ -168,8 +168,17 @@ bool evaluateRig(const Module &m, const std::map<std::string, float> &inputs,
     for (const OutputDecl &o : f.outputs)
       if (!o.plug.empty())
         written.insert(o.plug);
+  // An expression none of whose outputs is wired to a plug computes nothing
+  // the rig shows (the .rigb leaves it out): its inputs are not needed, and
+  // it is not run.
+  auto showsNothing = [](const Function &f) {
+    return std::none_of(f.outputs.begin(), f.outputs.end(),
+                        [](const OutputDecl &o) { return !o.plug.empty(); });
+  };
   bool ok = true;
   for (const Function &f : m.functions) {
+    if (showsNothing(f))
+      continue;
     for (size_t i = 0; i < f.inputs.size(); ++i) {
       const std::string &plug = f.inputs[i].plug;
       if (plug.empty()) {
@@ -189,6 +198,8 @@ bool evaluateRig(const Module &m, const std::map<std::string, float> &inputs,
   std::vector<float> args;
   for (size_t fi : order) {
     const Function &f = m.functions[fi];
+    if (showsNothing(f))
+      continue;
     args.clear();
     for (const InputDecl &in : f.inputs)
       args.push_back(plugs.at(in.plug)); // present: checked above, writers ran first
