@@ -9,6 +9,7 @@
 #include "frontend/RigDescription.h"
 
 #include "ir/Printer.h"
+#include "rigc/Character.h"
 #include "rigc/PlugName.h"
 #include "support/Float32.h"
 
@@ -421,14 +422,10 @@ bool readJoint(const JsonFile &f, const json &v, const JsonPath &path, RigJoint 
   joint.name = v["name"].get<std::string>();
   size_t bad;
   std::string why;
-  if (joint.name.find_first_of(". \t[]") != std::string::npos) {
-    f.error(join(path, "name"), "joint name '" + escapePlugNameForMessage(joint.name) +
-                                    "' cannot contain '.', '[', ']' or spaces (plugs are "
-                                    "'<joint>.<channel>')");
-    ok = false;
-  } else if (!checkPlugName(joint.name, bad, why)) {
-    // The joint's channels are plugs: its name holds only what a plug name may.
-    f.error(join(path, "name"), "joint name: " + why);
+  if (!checkJointName(joint.name, bad, why)) {
+    // The joint's channels are plugs '<joint>.<channel>': the same check as
+    // the .rigc writer and loader make (rigc/Character.h).
+    f.error(join(path, "name"), why);
     ok = false;
   } else if (!checkPlugName(joint.name + ".translateX", bad, why)) {
     f.error(join(path, "name"), "joint name '" + escapePlugNameForMessage(joint.name) + "' is " +
