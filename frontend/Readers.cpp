@@ -271,6 +271,35 @@ std::string xmlPlug(XmlFile &f, std::string_view attribute, const XmlValue &v) {
   return canonical;
 }
 
+/// i<n> (or o<n>) numbered from 0 without a gap: a missing i1 beside i0 and
+/// i2 would leave a slot no plug fills, and the compiled rig would need a
+/// plug nobody named. Reported at the first attribute past the gap.
+bool checkNoGaps(XmlFile &f, const XmlValues &values, char kind, const std::vector<char> &named) {
+  const auto missing = std::find(named.begin(), named.end(), 0);
+  if (missing == named.end())
+    return true;
+  const unsigned gap = static_cast<unsigned>(missing - named.begin());
+  const XmlValue *next = nullptr;
+  std::string nextName;
+  unsigned nextIndex = ~0u;
+  for (const auto &[name, v] : values.list) {
+    char k;
+    unsigned index;
+    if (plugAttribute(name.c_str(), k, index) && k == kind && index > gap && index < nextIndex) {
+      next = &v;
+      nextName = name;
+      nextIndex = index;
+    }
+  }
+  const std::string what = kind == 'i' ? "inputs" : "outputs";
+  const std::string missingName = std::string(1, kind) + std::to_string(gap);
+  f.diag.error(next ? next->loc : SourceLoc{}, "attribute '" + nextName + "' is given but '" +
+                                                  missingName + "' is not: an <expression>'s " +
+                                                  what + " are numbered " + kind + "0, " + kind +
+                                                  "1, ... without a gap");
+  return false;
+}
+
 /// The plug tables from the i<n> / o<n> attributes; `named*[n]` says which
 /// indices have one.
 bool xmlPlugTables(XmlFile &f, const XmlValues &values,
@@ -299,6 +328,7 @@ bool xmlPlugTables(XmlFile &f, const XmlValues &values,
       flags.resize(index + 1, 0);
     flags[index] = 1;
   }
+  ok &= checkNoGaps(f, values, 'i', namedInputs) && checkNoGaps(f, values, 'o', namedOutputs);
   return ok;
 }
 

@@ -149,6 +149,10 @@ readers = [
     Case('bad-plug-byte', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = .I[0];" i0="B.t-y" o0="A.tx"/>\n</rig>\n', 2, '-y', "plug name 'B.t-y' has byte 0x2D ('-') at offset 3; plug names are ASCII letters, digits and _ : | . [ ]", length=1),
     Case('bad-plug-byte-reference', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = .I[0];" i0="B&#233;.ty" o0="A.tx"/>\n</rig>\n', 2, '&#233;', "plug name 'B\\xC3\\xA9.ty' has byte 0xC3 at offset 1; plug names are ASCII letters, digits and _ : | . [ ]", length=1),
     Case('long-plug', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="' + 'N' * 1030 + '.tx"/>\n</rig>\n', 2, 'N', "plug name '" + 'N' * 77 + "...' is 1033 bytes long; at most 1024 fit", nth=1024),
+    # Plug attributes are numbered without a gap (fuzz_commands found i0 and i2 compiled with an
+    # invented plug for the slot between them, which rigc eval refused).
+    Case('input-gap', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = .I[0];" i0="B.ty" i2="C.tz" o0="A.tx"/>\n</rig>\n', 2, 'C.tz', "attribute 'i2' is given but 'i1' is not: an <expression>'s inputs are numbered i0, i1, ... without a gap", length=1),
+    Case('output-gap', 'xml', '<rig>\n  <expression id="e" ixp=".O[0] = 1;" o0="A.tx" o3="A.tz"/>\n</rig>\n', 2, 'A.tz', "attribute 'o3' is given but 'o1' is not: an <expression>'s outputs are numbered o0, o1, ... without a gap", length=1),
     # Values come from one reading of the file, with XML's rules for '&'.
     Case('bare-ampersand', 'xml', X('.O[0] = .I[0] > 0 && .I[0] < 1;'), 2, '&&', "'&' in an XML attribute must start a reference (&amp; &lt; &gt; &quot; &apos; &#N; &#xN;): write '&' as '&amp;' ('&&' as '&amp;&amp;')", length=1),
     Case('reference-to-nul', 'xml', X('.O[0] = 1;&#0;'), 2, '&#0;', "character reference '&#0;' is not a character (XML allows 1 to 0x10FFFF)", length=1),
