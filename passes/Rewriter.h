@@ -22,9 +22,8 @@ namespace rigc::passes {
 
 class Rewriter {
 public:
-  // Only the body is rebuilt: the name, plug tables and source text are
-  // taken from the old function when the rewrite finishes, so a rewrite that
-  // changes nothing copies no strings.
+  // Only the body is rebuilt: finishInPlace() leaves the function's name,
+  // plug tables and source text where they are, so no rewrite copies strings.
   //
   // The new body begins with the longest prefix of the old one that the
   // rewrite kept as it was (every value up to the first change kept its id
@@ -38,13 +37,8 @@ public:
   }
 
   const ir::Function &oldFunction() const { return old_; }
-  /// The function being built; operand ids of `mapped()` refer to it. Only
-  /// its body is filled in until finish(). This copies the kept prefix:
-  /// prefer at() and size().
-  const ir::Function &newFunction() {
-    materialize();
-    return out_;
-  }
+  /// An instruction of the body being built; operand ids of `mapped()`
+  /// refer to it.
   const ir::Instr &at(ir::ValueId newId) const {
     if (materialized_)
       return out_.body[newId];
@@ -109,21 +103,8 @@ public:
     return c && std::memcmp(&*c, &v, sizeof(float)) == 0;
   }
 
-  /// Maps the outputs and returns the rebuilt function.
-  ir::Function finish() {
-    materialize();
-    out_.name = old_.name;
-    out_.inputs = old_.inputs;
-    out_.outputs = old_.outputs;
-    out_.loc = old_.loc;
-    out_.source = old_.source;
-    for (ir::OutputDecl &o : out_.outputs)
-      if (o.value != ir::kNoValue)
-        o.value = map_[o.value];
-    return std::move(out_);
-  }
-  /// finish() for the usual case that the old function is `f` itself: keeps
-  /// the prefix in place, moves what follows it in, and maps the outputs.
+  /// Ends the rewrite of `f`, the old function itself: keeps the prefix in
+  /// place, moves what follows it in, and maps the outputs.
   void finishInPlace(ir::Function &f) {
     if (materialized_) {
       f.body = std::move(out_.body);
