@@ -85,7 +85,6 @@ bool checkCode(std::span<const uint8_t> code, unsigned constantCount, unsigned i
       message = at(i, b) + " nests deeper than " + std::to_string(kMaxDepth);
       return false;
     }
-    ++shape.nodes;
     if (open + 1 > shape.recursionDepth)
       shape.recursionDepth = open + 1;
     if (info.cls == NodeClass::WideConstant || info.cls == NodeClass::WideInput)

@@ -250,7 +250,6 @@ bool checkConvention(const ChannelConvention &file, std::string &message);
 
 /// What checkCode measured.
 struct CodeShape {
-  unsigned nodes = 0;           ///< a wide leaf counts once
   unsigned recursionDepth = 0;  ///< nodes on the longest root-to-leaf path
   unsigned stackDepth = 0;      ///< values the iterative VM holds at most
 };
