@@ -2,8 +2,8 @@
 //
 // One byte per node, node type in the high nibble, argument in the low nibble,
 // prefix order; per-expression table of unique constants numbered by first
-// appearance in that walk. The opcode table (backend/Opcodes.def, shared with
-// the runtime) and docs/bytecode.md define every byte.
+// appearance in that walk. The opcode table (runtime/include/rigc/Opcodes.def,
+// which the runtime shares) and docs/bytecode.md define every byte.
 //
 // A bytecode *expression* is one output tree: a Function with several outputs
 // becomes several records, each with its output plug, the plugs its inputs
