@@ -45,7 +45,7 @@ endif()
 if(RIGC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(RIGC_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+if(RIGC_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
 

@@ -2,12 +2,10 @@
 # build time: the synthetic character (utils/make_synthetic_rig.py, the seed's statistics) is
 # compiled by the rigc just built, to bytecode for the VMs and to C++ compiled into the
 # benchmark as the native-code reference.
-find_package(benchmark QUIET)
-find_package(Python3 QUIET COMPONENTS Interpreter)
-if(NOT benchmark_FOUND OR NOT Python3_FOUND)
-  message(STATUS "rigc: Google Benchmark or Python not found; bench/ is skipped")
-  return()
-endif()
+# libbenchmark-dev is one of the required packages (utils/setup.sh); a build
+# without it says -DRIGC_BUILD_BENCH=OFF.
+find_package(benchmark REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 set(RIGC_BENCH_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(synthetic_xml ${RIGC_BENCH_GEN}/synthetic134.xml)

@@ -30,17 +30,10 @@ if(RIGC_FUZZ_COVERAGE)
   list(APPEND RIGC_FUZZ_SANITIZERS -fprofile-instr-generate -fcoverage-mapping)
 endif()
 foreach(lib rigc_support rigc_ir rigc_frontend rigc_passes rigc_backend rigc_runtime rigc_tools)
-  if(TARGET ${lib})
-    get_target_property(kind ${lib} TYPE)
-    if(NOT kind STREQUAL "INTERFACE_LIBRARY")
-      target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${RIGC_FUZZ_SANITIZERS})
-    endif()
-  endif()
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${RIGC_FUZZ_SANITIZERS})
 endforeach()
-if(TARGET rigc)
-  target_link_options(rigc PRIVATE -fsanitize=address,undefined
-                      $<$<BOOL:${RIGC_FUZZ_COVERAGE}>:-fprofile-instr-generate>)
-endif()
+target_link_options(rigc PRIVATE -fsanitize=address,undefined
+                    $<$<BOOL:${RIGC_FUZZ_COVERAGE}>:-fprofile-instr-generate>)
 
 # rigc_add_fuzzer(<name> <libraries...>): fuzz/<name>.cpp -> executable <name>.
 function(rigc_add_fuzzer name)
@@ -57,9 +50,7 @@ rigc_add_fuzzer(fuzz_ir rigc_ir)
 rigc_add_fuzzer(fuzz_maya rigc_frontend)
 rigc_add_fuzzer(fuzz_rigb rigc_runtime)
 rigc_add_fuzzer(fuzz_differential rigc_frontend rigc_passes rigc_backend rigc_runtime)
-if(EXISTS ${PROJECT_SOURCE_DIR}/frontend/RigDescription.h AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_rig_json.cpp)
-  rigc_add_fuzzer(fuzz_rig_json rigc_frontend)
-endif()
+rigc_add_fuzzer(fuzz_rig_json rigc_frontend)
 # The whole command path: reader, compile, .rigb write and load, every engine, JSON, disasm,
 # pose (fuzz/fuzz_commands.cpp), through the commands' own library.
 rigc_add_fuzzer(fuzz_commands rigc_tools)

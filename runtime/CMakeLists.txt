@@ -6,18 +6,12 @@
 # they include) are installed with the package.
 include(GNUInstallDirs)
 file(GLOB RIGC_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(RIGC_RUNTIME_SOURCES)
-  add_library(rigc_runtime STATIC ${RIGC_RUNTIME_SOURCES})
-  set(rigc_runtime_usage PUBLIC)
-else()
-  add_library(rigc_runtime INTERFACE)
-  set(rigc_runtime_usage INTERFACE)
-endif()
-target_include_directories(rigc_runtime ${rigc_runtime_usage}
+add_library(rigc_runtime STATIC ${RIGC_RUNTIME_SOURCES})
+target_include_directories(rigc_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The headers use C++20 (<span>, constexpr tables): say so to consumers.
-target_compile_features(rigc_runtime ${rigc_runtime_usage} cxx_std_20)
+target_compile_features(rigc_runtime PUBLIC cxx_std_20)
 set_target_properties(rigc_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME rigc_runtime)
 add_library(rigc::runtime ALIAS rigc_runtime)
 

@@ -20,10 +20,7 @@ foreach(area ${RIGC_TEST_AREAS})
 endforeach()
 
 # The lit + FileCheck suite.
-find_program(LIT_COMMAND NAMES lit lit.py lit-14 PATHS /usr/lib/llvm-14/build/utils/lit NO_DEFAULT_PATH)
-if(NOT LIT_COMMAND)
-  find_program(LIT_COMMAND NAMES lit lit.py lit-14)
-endif()
+find_program(LIT_COMMAND lit.py PATHS /usr/lib/llvm-14/build/utils/lit NO_DEFAULT_PATH)
 find_program(FILECHECK_COMMAND FileCheck PATHS /usr/lib/llvm-14/bin REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 if(NOT LIT_COMMAND)
