@@ -273,13 +273,15 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
     return false;
   };
 
-  // Emits the schedule: per level, the groups, then (scalar code) the groups
-  // of compare-and-selects, then everything else in file order. With
-  // `hoist` (the scalar code), an expression's own groupable instructions
-  // that read only channels and constants (the arms of a select) move into
-  // the level's groups, writing temporaries of their own; an expression left
-  // with a single compare-and-select joins a group of those. The batch code
-  // does not hoist: its temporaries live in a fixed array on the stack.
+  // Emits the schedule: per level, the groups, then the groups of
+  // compare-and-selects, then everything else in file order. With `hoist`
+  // (both codes use it), an expression's own groupable instructions that
+  // read only channels and constants (the arms of a select) move into the
+  // level's groups, writing temporaries of their own; an expression left with
+  // a single compare-and-select joins a group of those. The scalar code
+  // hoists a whole level at once (its temporaries are in the caller's frame);
+  // the batch code's temporaries live in a fixed array on the stack, so it
+  // ends a chunk of the level (flush) before `hoistLimit` would be passed.
   struct Schedule {
     std::vector<Instruction> code;
     std::vector<uint32_t> groups;
@@ -615,7 +617,10 @@ void FastProgram::evaluate(std::span<float> frame) const {
 #define RIGC_SELECT(NAME, BYTE, MNEMONIC, IR_OP) &&do_##NAME,
 #define RIGC_CMPSEL(NAME, BYTE, MNEMONIC, IR_CMP, CMP) &&do_##NAME,
 #include "rigc/Opcodes.def"
-      &&do_Move, &&do_Affine, &&do_Group,
+      // OpGroup never reaches the scalar code: the constructor turns every
+      // group into its specialized form (OpGroupFirst + index). Its slot is
+      // Halt's, as in the switch form, whose default returns.
+      &&do_Move, &&do_Affine, &&do_Halt,
       &&do_G1, &&do_G1C, &&do_G1S, &&do_G1SC, &&do_G2, &&do_G2C, &&do_G2S, &&do_G2SC,
       &&do_G3, &&do_G3C, &&do_G3S, &&do_G3SC, &&do_G4, &&do_G4C, &&do_G4S, &&do_G4SC,
       &&do_SelGroup, &&do_Halt};
@@ -655,7 +660,6 @@ void FastProgram::evaluate(std::span<float> frame) const {
       f[ip->dst] = affine(*ip, terms, f);
       RIGC_NEXT();
     }
-    RIGC_CASE(Group) { RIGC_NEXT(); } // the scalar code has only the specialized forms
 #define RIGC_GROUP_CASE(LABEL, N, START, CONSTANT)                                              \
     RIGC_CASE(LABEL) {                                                                         \
       if (CONSTANT)                                                                            \
