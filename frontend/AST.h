@@ -1,9 +1,12 @@
 //===- AST.h - syntax tree of a Maya expression --------------------------===//
 //
-// Both readers (XML export and Expression Editor text) produce the same tree:
-// an Expression with its plug tables, whose statements read `.I[n]` inputs and
-// assign `.O[n]` outputs. The Expression Editor reader resolves `Node.attr`
-// names into those tables; PlugRef nodes survive only until it does.
+// Every reader (XML export, Expression Editor text, Maya ASCII scene) produces
+// the same tree: an Expression with its plug tables, whose statements read
+// `.I[n]` inputs and assign `.O[n]` outputs. The parser builds Plug nodes and
+// Plug targets for `Node.attr` names and the `time` / `frame` keywords; the
+// readers turn them into inputs and outputs (the Expression Editor reader
+// resolves the names into the tables, the others accept only the keywords),
+// and lowering reports any that is left.
 //
 // Every node carries the SourceLoc of its first token.
 //
@@ -33,7 +36,8 @@ struct Expr {
   enum class Kind : uint8_t {
     Number,   ///< 3, 2.5, .5, 1e-3; isInt when written without '.' or exponent
     Input,    ///< .I[index]
-    Output,   ///< .O[index] read as a value (an error the checker reports)
+    Output,   ///< .O[index], or a plug the expression assigns (name set), read as
+              ///< a value: an error lowering reports
     Plug,     ///< Node.attr (Expression Editor form, before resolution), or the
               ///< `time` / `frame` keyword (name "time" / "frame", isTimeKeyword)
     Local,    ///< $name
@@ -52,7 +56,7 @@ struct Expr {
   SourceLoc loc;
   unsigned index = 0;         ///< Input / Output
   double number = 0;          ///< Number
-  std::string name;           ///< Plug: "Node.attr"; Local: "$x"; Call: "clamp"
+  std::string name;           ///< Plug, Output: "Node.attr"; Local: "$x"; Call: "clamp"
   std::vector<ExprPtr> operands; ///< Unary: 1, Binary: 2, Ternary: 3, Call: args
   SourceLoc opLoc;            ///< Unary/Binary: the operator; Ternary: the '?'
   unsigned length = 1;        ///< columns of the first token (Call: the name)
@@ -98,7 +102,7 @@ struct Stmt {
 
 /// One Maya expression node.
 struct Expression {
-  std::string name;                 ///< id, file stem or the first output plug
+  std::string name;                 ///< XML id, Maya node name, or the first output plug or file stem
   SourceLoc loc;                    ///< start of its text
   uint32_t fileId = 0;              ///< buffer holding its text
   std::string text;                 ///< the expression text as written
