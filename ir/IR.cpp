@@ -37,7 +37,7 @@ bool lookupBuiltin(std::string_view name, Op &out) {
 bool isCommutative(Op op) {
   switch (op) {
   case Op::Add: case Op::Mul: case Op::CmpEq: case Op::CmpNe:
-  case Op::And: case Op::Or: case Op::Min: case Op::Max: case Op::Hypot:
+  case Op::And: case Op::Or: case Op::Hypot:
     return true;
   default:
     return false;

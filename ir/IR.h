@@ -51,7 +51,10 @@ inline unsigned arity(Op op) { return opInfo(op).arity; }
 bool lookupOp(std::string_view mnemonic, Op &out);
 /// The op a Maya built-in call `name(...)` lowers to; false when unknown.
 bool lookupBuiltin(std::string_view name, Op &out);
-/// Ops whose result does not depend on operand order.
+/// Ops whose result does not depend on operand order, for every operand,
+/// NaN and signed zero included (a NaN result may differ in sign or
+/// payload). Not min and max: min(NaN, 1) is 1, min(1, NaN) is NaN, and
+/// min(-0, 0) is 0 while min(0, -0) is -0.
 bool isCommutative(Op op);
 
 using ValueId = uint32_t;

@@ -8,9 +8,10 @@
 //   op(a, b) ; op(a, b)     == one op(a, b) used twice
 //   add(a, b) ; add(b, a)   == one add(a, b)   (commutative ops)
 //
-// Exact: every op is a pure function of its operands. Commutativity is used
-// only where it is exact for NaN and signed zero too (add, mul, cmpeq, cmpne,
-// and, or, hypot), never for min and max (min(NaN, 1) is 1, min(1, NaN) NaN).
+// Exact: every op is a pure function of its operands. Commutativity is
+// ir::isCommutative's, which holds for NaN and signed zero too (add, mul,
+// cmpeq, cmpne, and, or, hypot), so never min and max (min(NaN, 1) is 1,
+// min(1, NaN) NaN).
 // It works within one function; it will NOT share across expressions.
 //
 //===----------------------------------------------------------------------===//
@@ -25,13 +26,9 @@ namespace {
 using ir::Op;
 using ir::ValueId;
 
-bool exactlyCommutative(Op op) {
-  return ir::isCommutative(op) && op != Op::Min && op != Op::Max;
-}
-
 /// What makes two instructions the same computation: the op, the immediate
 /// that matters for it (constant bits, input index) and the operands, the
-/// two of an exactly commutative op in ascending order.
+/// two of a commutative op (ir::isCommutative) in ascending order.
 struct Signature {
   Op op;
   uint32_t immediate;
@@ -41,7 +38,7 @@ struct Signature {
 
   explicit Signature(const ir::Instr &in)
       : op(in.op), immediate(0), operands(in.operands.data()), count(in.operands.size()),
-        swapped(exactlyCommutative(in.op) && count == 2 && operands[1] < operands[0]) {
+        swapped(ir::isCommutative(in.op) && count == 2 && operands[1] < operands[0]) {
     if (op == Op::Const)
       std::memcpy(&immediate, &in.imm, sizeof immediate);
     else if (op == Op::Input)

@@ -1,8 +1,11 @@
 // IR core: the op table and structural equality (including that it stays
 // fast on DAGs with heavy sharing).
 #include "IRTestUtil.h"
+#include "ir/Interpreter.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace rigc::ir;
 using namespace rigc::ir::test;
@@ -20,6 +23,51 @@ TEST(OpTable, MnemonicsRoundTripAndArity) {
   EXPECT_EQ(arity(Op::Const), 0u);
   EXPECT_TRUE(lookupBuiltin("clamp", op));
   EXPECT_FALSE(lookupBuiltin("add", op)); // an op, but not a Maya function
+}
+
+/// True when op(a, b) and op(b, a) give the same bits for every pair of
+/// special values (two NaNs count as equal, whatever their sign and payload),
+/// computed by the reference interpreter.
+static bool commutesOnSpecialValues(Op op) {
+  Function f;
+  f.inputs = {{"a"}, {"b"}};
+  FunctionBuilder b(f);
+  ValueId x = b.input(0), y = b.input(1);
+  f.outputs.push_back({"xy", 0, b.op(op, {x, y})});
+  f.outputs.push_back({"yx", 0, b.op(op, {y, x})});
+  const float values[] = {NAN, -0.0f, 0.0f, 1.0f, -2.5f, INFINITY, -INFINITY};
+  for (float a : values)
+    for (float c : values) {
+      const float in[] = {a, c};
+      std::vector<float> out = interpret(f, in);
+      const bool same = (std::isnan(out[0]) && std::isnan(out[1])) || bitsOf(out[0]) == bitsOf(out[1]);
+      if (!same)
+        return false;
+    }
+  return true;
+}
+
+TEST(OpTable, CommutativeOnlyWhereExactForNaNAndSignedZero) {
+  // By hand, from min(a, b) = a < b ? a : b: min(NaN, 1) = 1 but min(1, NaN)
+  // = NaN, and min(-0, 0) = 0 but min(0, -0) = -0; max is the mirror image.
+  EXPECT_FALSE(isCommutative(Op::Min));
+  EXPECT_FALSE(isCommutative(Op::Max));
+  EXPECT_FALSE(commutesOnSpecialValues(Op::Min));
+  EXPECT_FALSE(commutesOnSpecialValues(Op::Max));
+  // IEEE addition and multiplication are commutative, signed zeros included
+  // (-0 + 0 = 0 + -0 = +0), and NaN in, NaN out either way.
+  EXPECT_TRUE(isCommutative(Op::Add));
+  EXPECT_TRUE(isCommutative(Op::Mul));
+  EXPECT_FALSE(isCommutative(Op::Sub));
+  EXPECT_FALSE(isCommutative(Op::Atan2));
+  // Every op the flag names is binary and commutes on the special values.
+  for (unsigned i = 0; i < kNumOps; ++i) {
+    const Op op = static_cast<Op>(i);
+    if (!isCommutative(op))
+      continue;
+    ASSERT_EQ(arity(op), 2u) << mnemonic(op);
+    EXPECT_TRUE(commutesOnSpecialValues(op)) << mnemonic(op);
+  }
 }
 
 TEST(StructurallyEqual, Basics) {
