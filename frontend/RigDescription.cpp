@@ -11,6 +11,7 @@
 #include "ir/Printer.h"
 #include "rigc/Character.h"
 #include "rigc/PlugName.h"
+#include "support/Utf8.h"
 #include "support/Float32.h"
 
 #include <nlohmann/json.hpp>
@@ -31,24 +32,6 @@ using json = nlohmann::json;
 using PathStep = std::variant<std::string, size_t>;
 using JsonPath = std::vector<PathStep>;
 
-/// Appends code point `cp` to `out` as UTF-8.
-void appendUtf8(std::string &out, uint32_t cp) {
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
-}
 
 /// Where each value of well-formed JSON text (nlohmann accepted it) starts,
 /// found by walking a JSON path of keys and array indices. A container is

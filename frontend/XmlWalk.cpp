@@ -12,6 +12,8 @@
 //===----------------------------------------------------------------------===//
 #include "frontend/XmlWalk.h"
 
+#include "support/Utf8.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstring>
@@ -215,23 +217,6 @@ private:
   std::string_view rootName_;
 };
 
-void appendUtf8(std::string &out, unsigned long cp) {
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | ((cp >> 18) & 0x07));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
-}
 
 /// `&#N;` or `&#xN;` at t[p] (before `end`): its length and code point, or 0.
 size_t characterReference(std::string_view t, size_t p, size_t end, unsigned long &cp) {

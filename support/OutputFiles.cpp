@@ -72,6 +72,19 @@ bool writeAll(int fd, const std::string &data, int &error) {
   return true;
 }
 
+/// Writes `data` to `fd` and closes it; a failed write or close is `why`.
+bool writeAndClose(int fd, const std::string &data, std::string &why) {
+  int error = 0;
+  bool ok = writeAll(fd, data, error);
+  if (::close(fd) != 0 && ok) {
+    ok = false;
+    error = errno;
+  }
+  if (!ok)
+    why = "cannot write output file: " + std::string(std::strerror(error));
+  return ok;
+}
+
 /// Follows `path` through symlinks to the name of the file it leads to,
 /// which need not exist yet (a dangling link is written through too).
 bool followLinks(std::string path, std::string &target, int &error) {
@@ -190,15 +203,7 @@ bool writeTemporary(Plan &plan, const std::string &data, std::string &why) {
     ::umask(mask);
     (void)::fchmod(fd, 0666 & ~mask);
   }
-  int error = 0;
-  bool ok = writeAll(fd, data, error);
-  if (::close(fd) != 0 && ok) {
-    ok = false;
-    error = errno;
-  }
-  if (!ok)
-    why = "cannot write output file: " + std::string(std::strerror(error));
-  return ok;
+  return writeAndClose(fd, data, why);
 }
 
 /// setStandardStreamsRedirected's switch.
@@ -229,14 +234,7 @@ bool writeStraight(const std::string &path, Plan &plan, const std::string &data,
     why = "cannot open output file for writing: " + std::string(std::strerror(errno));
     return false;
   }
-  bool ok = writeAll(fd, data, error);
-  if (::close(fd) != 0 && ok) {
-    ok = false;
-    error = errno;
-  }
-  if (!ok)
-    why = "cannot write output file: " + std::string(std::strerror(error));
-  return ok;
+  return writeAndClose(fd, data, why);
 }
 
 /// Directories to create for `path`, outermost first: the ones missing.
