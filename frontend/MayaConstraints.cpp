@@ -209,42 +209,6 @@ bool readRotationTargets(MayaNodeInputs &in, Targets &t, bool &longest, std::str
   return true;
 }
 
-/// slerp(a, b, t) along the shorter arc (the longer when `longest`): with d
-/// = a.b, b and d negated when d < 0 (when d > 0 for the longer), theta =
-/// acos(d), a sin((1 - t) theta) / sin theta + b sin(t theta) / sin theta;
-/// (1 - t) a + t b where sin theta < 1e-6 (the rotations coincide).
-std::array<ExprPtr, 4> slerp(MatrixAlgebra &A, const std::vector<ExprPtr> &a, const std::vector<ExprPtr> &b,
-                             const ExprPtr &t, bool longest) {
-  ExprPtr d = A.number(0);
-  for (int k = 0; k < 4; ++k)
-    d = A.add(std::move(d), A.mul(clone(*a[k]), clone(*b[k])));
-  d = A.atom(std::move(d));
-  ExprPtr flip = binary(longest ? ast::BinaryOp::Gt : ast::BinaryOp::Lt, clone(*d), A.number(0));
-  ExprPtr sign = A.atom(ternary(std::move(flip), A.number(-1), A.number(1)));
-  std::vector<ExprPtr> clampArgs;
-  clampArgs.push_back(A.number(-1));
-  clampArgs.push_back(A.number(1));
-  clampArgs.push_back(A.mul(clone(*sign), clone(*d)));
-  std::vector<ExprPtr> acosArgs;
-  acosArgs.push_back(A.call("clamp", std::move(clampArgs)));
-  ExprPtr theta = A.atom(A.call("acos", std::move(acosArgs)));
-  auto sine = [&](ExprPtr x) {
-    std::vector<ExprPtr> v;
-    v.push_back(std::move(x));
-    return A.atom(A.call("sin", std::move(v)));
-  };
-  ExprPtr s = sine(clone(*theta));
-  ExprPtr small = A.atom(binary(ast::BinaryOp::Lt, clone(*s), A.number(1e-6)));
-  ExprPtr u = A.atom(A.sub(A.number(1), clone(*t)));
-  ExprPtr k0 = A.atom(ternary(clone(*small), clone(*u), A.div(sine(A.mul(clone(*u), clone(*theta))), clone(*s))));
-  ExprPtr k1 = A.atom(ternary(clone(*small), clone(*t), A.div(sine(A.mul(clone(*t), clone(*theta))), clone(*s))));
-  k1 = A.atom(A.mul(std::move(k1), clone(*sign)));
-  std::array<ExprPtr, 4> q;
-  for (int k = 0; k < 4; ++k)
-    q[k] = A.atom(A.add(A.mul(clone(*k0), clone(*a[k])), A.mul(clone(*k1), clone(*b[k]))));
-  return q;
-}
-
 /// The blend of the targets' world rotations `world(n)` (a stage each):
 /// the one target's rotation, else q = q_0 and, for each further target i,
 /// q = slerp(q, q_i, w_i / W) (docs/maya-nodes.md, "Blending rotations").
@@ -269,7 +233,7 @@ MatrixExprs blendRotations(MayaNodeInputs &in, MatrixAlgebra &A, const Targets &
         e = in.bind(std::move(e));
       const Weights w = weightsOf(in, A, t);
       ExprPtr share = A.atom(A.div(clone(*w.weight[n]), clone(*w.total)));
-      return toVector(slerp(A, a, b, share, longest));
+      return toVector(A.slerp(a, b, share, longest));
     });
   };
   std::vector<ExprPtr> q = blended(t.index.size() - 1);

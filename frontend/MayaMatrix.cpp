@@ -437,4 +437,75 @@ std::array<ExprPtr, 4> MatrixAlgebra::quaternion(const MatrixExprs &r) const {
   return q;
 }
 
+// q = q_c (x) q_b (x) q_a for the order (a, b, c), a applied first: under row
+// vectors R(q1) * R(q2) is R(q2 (x) q1) in Hamilton's product, and the axis
+// quaternion of angle r about axis k, (sin(r/2) e_k, cos(r/2)), is the matrix
+// of eulerRotation's factor for k (docs/maya-nodes.md, "Matrices").
+std::array<ExprPtr, 4> MatrixAlgebra::eulerQuaternion(const Vector3Exprs &radians, RotateOrder order) const {
+  const int *axes = kAxesOf[static_cast<unsigned>(order) % 6];
+  auto k = [](const ExprPtr &e) { return maya_expr::clone(*e); };
+  std::array<ExprPtr, 4> q = {number(0), number(0), number(0), number(1)};
+  for (int step = 0; step < 3; ++step) {
+    const int axis = axes[step];
+    if (isNumber(*radians[axis], 0))
+      continue;
+    ExprPtr half = atom(mul(number(0.5), k(radians[axis])));
+    std::vector<ExprPtr> a1, a2;
+    a1.push_back(k(half));
+    a2.push_back(std::move(half));
+    std::array<ExprPtr, 4> p = {number(0), number(0), number(0), atom(call("cos", std::move(a1)))};
+    p[axis] = atom(call("sin", std::move(a2)));
+    // p (x) q: w = pw qw - pv.qv, v = pw qv + qw pv + pv x qv.
+    std::array<ExprPtr, 4> r;
+    r[3] = sub(mul(k(p[3]), k(q[3])), dot3(p.data(), q.data()));
+    for (int j = 0; j < 3; ++j) {
+      const int s1 = (j + 1) % 3, s2 = (j + 2) % 3;
+      ExprPtr v = add(mul(k(p[3]), k(q[j])), mul(k(q[3]), k(p[j])));
+      r[j] = add(std::move(v), sub(mul(k(p[s1]), k(q[s2])), mul(k(p[s2]), k(q[s1]))));
+    }
+    for (int j = 0; j < 4; ++j)
+      q[j] = atom(std::move(r[j]));
+  }
+  return q;
+}
+
+// slerp(a, b, t) along the shorter arc (the longer when `longest`): with d
+// = a.b, b and d negated when d < 0 (when d > 0 for the longer), theta =
+// acos(d), a sin((1 - t) theta) / sin theta + b sin(t theta) / sin theta;
+// (1 - t) a + t b where sin theta < 1e-6 (the rotations coincide).
+std::array<ExprPtr, 4> MatrixAlgebra::slerp(const std::vector<ExprPtr> &a, const std::vector<ExprPtr> &b,
+                                            const ExprPtr &t, bool longest) const {
+  using maya_expr::binary;
+  using maya_expr::clone;
+  using maya_expr::ternary;
+  ExprPtr d = number(0);
+  for (int k = 0; k < 4; ++k)
+    d = add(std::move(d), mul(clone(*a[k]), clone(*b[k])));
+  d = atom(std::move(d));
+  ExprPtr flip = binary(longest ? BinaryOp::Gt : BinaryOp::Lt, clone(*d), number(0));
+  ExprPtr sign = atom(ternary(std::move(flip), number(-1), number(1)));
+  std::vector<ExprPtr> clampArgs;
+  clampArgs.push_back(number(-1));
+  clampArgs.push_back(number(1));
+  clampArgs.push_back(mul(clone(*sign), clone(*d)));
+  std::vector<ExprPtr> acosArgs;
+  acosArgs.push_back(call("clamp", std::move(clampArgs)));
+  ExprPtr theta = atom(call("acos", std::move(acosArgs)));
+  auto sine = [&](ExprPtr x) {
+    std::vector<ExprPtr> v;
+    v.push_back(std::move(x));
+    return atom(call("sin", std::move(v)));
+  };
+  ExprPtr s = sine(clone(*theta));
+  ExprPtr small = atom(binary(BinaryOp::Lt, clone(*s), number(1e-6)));
+  ExprPtr u = atom(sub(number(1), clone(*t)));
+  ExprPtr k0 = atom(ternary(clone(*small), clone(*u), div(sine(mul(clone(*u), clone(*theta))), clone(*s))));
+  ExprPtr k1 = atom(ternary(clone(*small), clone(*t), div(sine(mul(clone(*t), clone(*theta))), clone(*s))));
+  k1 = atom(mul(std::move(k1), clone(*sign)));
+  std::array<ExprPtr, 4> q;
+  for (int k = 0; k < 4; ++k)
+    q[k] = atom(add(mul(clone(*k0), clone(*a[k])), mul(clone(*k1), clone(*b[k]))));
+  return q;
+}
+
 } // namespace rigc::frontend

@@ -93,6 +93,13 @@ public:
   Vector3Exprs eulerAngles(const MatrixExprs &rotation, RotateOrder order) const;
   /// The unit quaternion (x, y, z, w) of a rotation, w >= 0.
   std::array<ast::ExprPtr, 4> quaternion(const MatrixExprs &rotation) const;
+  /// The unit quaternion (x, y, z, w) of Euler angles in radians (atoms) in
+  /// `order`, eulerRotation's rotation, from the three axis quaternions.
+  std::array<ast::ExprPtr, 4> eulerQuaternion(const Vector3Exprs &radians, RotateOrder order) const;
+  /// slerp(a, b, t) of unit quaternions (atoms) along the shorter arc (the
+  /// longer when `longest`), bound.
+  std::array<ast::ExprPtr, 4> slerp(const std::vector<ast::ExprPtr> &a, const std::vector<ast::ExprPtr> &b,
+                                    const ast::ExprPtr &t, bool longest) const;
 
 private:
   std::function<ast::ExprPtr(ast::ExprPtr)> bind_;

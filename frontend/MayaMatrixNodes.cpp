@@ -308,19 +308,58 @@ ExprPtr distanceBetween(MayaNodeInputs &in, std::string_view, std::string &refus
   return A.call("sqrt", args(A.dot3(d.data(), d.data())));
 }
 
+namespace {
+
+/// The quaternion of angleBetween's rotation of vectors a to b (atoms),
+/// unnormalized (quaternionRotation divides by |q|^2): with L = |a| |b|,
+/// q = (a x b, L + a.b), which is 2 L cos(angle / 2) times the unit
+/// quaternion about the axis by the angle. Where L + a.b <= 1e-5 L (within
+/// 0.26 degrees of opposite, where that quaternion vanishes) q = (p, 0), 180
+/// degrees about p = |ax| > |az| ? (-ay, ax, 0) : (0, -az, ay), a vector
+/// perpendicular to a; where L = 0 (a zero vector) q = (0, 0, 0, 1).
+std::array<ExprPtr, 4> betweenQuaternion(MatrixAlgebra &A, const Vector3Exprs &a, const Vector3Exprs &b) {
+  auto k = [](const ExprPtr &e) { return clone(*e); };
+  auto abs = [&](const ExprPtr &e) { return A.call("abs", args(k(e))); };
+  ExprPtr lengths = A.atom(A.mul(A.call("sqrt", args(A.dot3(a.data(), a.data()))),
+                                 A.call("sqrt", args(A.dot3(b.data(), b.data())))));
+  ExprPtr w = A.atom(A.add(k(lengths), A.dot3(a.data(), b.data())));
+  ExprPtr opposite = A.atom(binary(ast::BinaryOp::Le, k(w), A.mul(A.number(1e-5), k(lengths))));
+  ExprPtr zero = A.atom(binary(ast::BinaryOp::Le, k(lengths), A.number(0)));
+  ExprPtr xFirst = A.atom(binary(ast::BinaryOp::Gt, abs(a[0]), abs(a[2])));
+  const Vector3Exprs c = cross(A, a, b);
+  Vector3Exprs p;
+  p[0] = ternary(k(xFirst), A.neg(k(a[1])), A.number(0));
+  p[1] = ternary(k(xFirst), k(a[0]), A.neg(k(a[2])));
+  p[2] = ternary(k(xFirst), A.number(0), k(a[1]));
+  std::array<ExprPtr, 4> q;
+  for (int j = 0; j < 3; ++j)
+    q[j] = A.atom(ternary(k(zero), A.number(0), ternary(k(opposite), std::move(p[j]), k(c[j]))));
+  q[3] = A.atom(ternary(k(zero), A.number(1), ternary(k(opposite), A.number(0), std::move(w))));
+  return q;
+}
+
+} // namespace
+
 // angleBetween: angle = acos(clamp(v1 . v2 / (|v1| |v2|), -1, 1)), axis =
-// (v1 x v2) / |v1 x v2|; the euler output is refused (its rotate order is
-// not documented), as are unset vectors (their defaults are not).
+// (v1 x v2) / |v1 x v2|, euler the Euler angles (xyz) of the rotation by the
+// angle about the axis (betweenQuaternion; the order is rigc's choice, the
+// node's is not documented); unset vectors are refused (their defaults are
+// not documented).
 ExprPtr angleBetween(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
-  if (output.starts_with("euler")) {
-    refusal = "its ." + std::string(output) + " is an Euler rotation whose rotate order is not documented";
-    return nullptr;
-  }
   for (const char *v : {"vector1", "vector2"})
     for (char c : {'X', 'Y', 'Z'})
       if (!givenOrRefuse(in, std::string(v) + c, "angleBetween", refusal))
         return nullptr;
   MatrixAlgebra A = algebra(in);
+  if (output.starts_with("euler")) { // a stage: it reads its inputs itself
+    std::vector<ExprPtr> q = in.staged("rotation", [&] {
+      return toVector(betweenQuaternion(A, readVector(in, "vector1"), readVector(in, "vector2")));
+    });
+    std::array<ExprPtr, 4> atoms;
+    for (int j = 0; j < 4; ++j)
+      atoms[j] = in.bind(std::move(q[j]));
+    return std::move(A.eulerAngles(A.quaternionRotation(atoms), RotateOrder::XYZ)[axis(output)]);
+  }
   Vector3Exprs a = readVector(in, "vector1"), b = readVector(in, "vector2");
   if (output == "angle") {
     ExprPtr lengths = A.mul(A.call("sqrt", args(A.dot3(a.data(), a.data()))),
@@ -361,9 +400,40 @@ ExprPtr floatMath(MayaNodeInputs &in, std::string_view, std::string &refusal) {
   return binary(kOps[op - 1], in.value("floatA"), in.value("floatB"));
 }
 
-ExprPtr floatCondition(MayaNodeInputs &, std::string_view, std::string &refusal) {
-  refusal = "which of .floatA and .floatB floatCondition's .condition selects is not documented";
-  return nullptr;
+// floatCondition: outFloat = condition ? floatA : floatB (a non-zero
+// condition is true). No source states it; every scene found names its
+// inputs so (docs/maya-nodes.md). An unset input is refused: no default is
+// documented.
+ExprPtr floatCondition(MayaNodeInputs &in, std::string_view, std::string &refusal) {
+  for (const char *key : {"condition", "floatA", "floatB"})
+    if (!givenOrRefuse(in, key, "floatCondition", refusal))
+      return nullptr;
+  return ternary(in.value("condition"), in.value("floatA"), in.value("floatB"));
+}
+
+// pairBlend, rotInterpolation 1: q_i = the quaternion of inRotate_i in
+// rotateOrder; q = slerp(q1, q2, weight), the shorter arc; outRotate = q's
+// Euler angles in rotateOrder (MatrixAlgebra::eulerAngles' rule).
+ExprPtr quaternionPairBlend(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
+  int order;
+  if (!constantEnum(in, "rotateOrder", 5, order, refusal))
+    return nullptr;
+  const RotateOrder ro = static_cast<RotateOrder>(order);
+  MatrixAlgebra A = algebra(in);
+  std::vector<ExprPtr> q = in.staged("rotation", [&] { // a stage: it reads its inputs itself
+    auto quaternionOf = [&](const char *which) {
+      Vector3Exprs r;
+      for (int k = 0; k < 3; ++k)
+        r[k] = in.bind(in.value(std::string("inRotate") + "XYZ"[k] + which));
+      return toVector(A.eulerQuaternion(r, ro));
+    };
+    ExprPtr weight = in.bind(in.value("weight"));
+    return toVector(A.slerp(quaternionOf("1"), quaternionOf("2"), weight, false));
+  });
+  std::array<ExprPtr, 4> atoms;
+  for (int j = 0; j < 4; ++j)
+    atoms[j] = in.bind(std::move(q[j]));
+  return std::move(A.eulerAngles(A.quaternionRotation(atoms), ro)[axis(output)]);
 }
 
 } // namespace rigc::frontend::matrix_nodes

@@ -3,7 +3,8 @@
 // The rows of frontend/MayaNodes.cpp's table for decomposeMatrix,
 // composeMatrix, multMatrix, inverseMatrix, transposeMatrix,
 // fourByFourMatrix, pointMatrixMult, vectorProduct, distanceBetween,
-// angleBetween, floatMath and floatCondition name these (issue 19). Each
+// angleBetween, floatMath and floatCondition name these (issue 19), and
+// pairBlend's quaternion blend is here with the other rotations. Each
 // follows MayaNodeLowering's contract (MayaNodes.h); formulas and sources
 // are in docs/maya-nodes.md.
 //
@@ -40,5 +41,9 @@ ast::ExprPtr distanceBetween(MayaNodeInputs &in, std::string_view output, std::s
 ast::ExprPtr angleBetween(MayaNodeInputs &in, std::string_view output, std::string &refusal);
 ast::ExprPtr floatMath(MayaNodeInputs &in, std::string_view output, std::string &refusal);
 ast::ExprPtr floatCondition(MayaNodeInputs &in, std::string_view output, std::string &refusal);
+/// pairBlend's outRotate with rotInterpolation 1 (quaternion) and
+/// rotateMode 0: inRotate1 and inRotate2 in rotateOrder as quaternions,
+/// slerped by weight along the shorter arc, as Euler angles in rotateOrder.
+ast::ExprPtr quaternionPairBlend(MayaNodeInputs &in, std::string_view output, std::string &refusal);
 
 } // namespace rigc::frontend::matrix_nodes

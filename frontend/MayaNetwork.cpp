@@ -601,7 +601,8 @@ std::vector<ExprPtr> NetworkLowering::shared(uint32_t node, const std::string &n
 }
 
 /// The stage `name` (built by make() the first time, in a context of its
-/// own: body, inputs, tables and node locals), read through its plugs.
+/// own: body, inputs, tables, node locals and shared values), read through
+/// its plugs.
 std::vector<ExprPtr> NetworkLowering::staged(const std::string &name,
                                              const std::function<std::vector<ExprPtr>()> &make) {
   Stage &stage = stageOf(name, make);
@@ -632,8 +633,10 @@ NetworkLowering::Stage &NetworkLowering::stageOf(const std::string &name,
     auto *body = body_;
     auto *inputs = inputs_;
     auto *tables = tables_;
-    auto locals = std::move(locals_);
+    auto locals = std::move(locals_); // node locals and shared values: the caller's
     locals_.clear();
+    auto shared = std::move(shared_);
+    shared_.clear();
     body_ = &stage.function.body;
     inputs_ = &stage.function.inputs;
     tables_ = &stage.function.tables;
@@ -644,6 +647,7 @@ NetworkLowering::Stage &NetworkLowering::stageOf(const std::string &name,
     inputs_ = inputs;
     tables_ = tables;
     locals_ = std::move(locals);
+    shared_ = std::move(shared);
     for (size_t k = 0; k < values.size(); ++k)
       stage.plugs.push_back(values.size() == 16 ? matrixElementKey(name, static_cast<unsigned>(k))
                                                 : name + "[" + std::to_string(k) + "]");

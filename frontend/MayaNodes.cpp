@@ -281,16 +281,9 @@ ExprPtr animBlendAdditiveRotation(MayaNodeInputs &in, std::string_view output, s
 ExprPtr pairBlend(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
   const char c = channel(output);
   const bool rotate = output.substr(0, 9) == "outRotate";
-  if (rotate) {
-    int mode;
-    if (!constantEnum(in, "rotInterpolation", 1, mode, refusal))
-      return nullptr;
-    if (mode != 0) {
-      refusal = "its rotations blend as quaternions (.rotInterpolation 1), which is no blend of "
-                "one channel at a time";
-      return nullptr;
-    }
-  }
+  int interpolation = 0;
+  if (rotate && !constantEnum(in, "rotInterpolation", 1, interpolation, refusal))
+    return nullptr;
   // translateXMode .. / rotateMode: 0 blends the inputs, 1 is input 1 only, 2 input 2 only.
   int mode;
   if (!constantEnum(in, rotate ? "rotateMode" : std::string("translate") + c + "Mode", 2, mode, refusal))
@@ -298,6 +291,8 @@ ExprPtr pairBlend(MayaNodeInputs &in, std::string_view output, std::string &refu
   const std::string base = rotate ? "inRotate" : "inTranslate";
   if (mode != 0)
     return in.value(base + c + (mode == 1 ? "1" : "2"));
+  if (interpolation == 1) // whole rotations as quaternions
+    return matrix_nodes::quaternionPairBlend(in, output, refusal);
   return blend(in.value(base + c + "1"), in.value(base + c + "2"), in, "weight");
 }
 
@@ -548,7 +543,7 @@ constexpr MayaNodeAttr kPairBlend[] = {
     {"ir2", "inRotate2", 0, {"inRotateX2", "inRotateY2", "inRotateZ2"}, kRad},
     {"irx2", "inRotateX2", 0, {}, kRad}, {"iry2", "inRotateY2", 0, {}, kRad},
     {"irz2", "inRotateZ2", 0, {}, kRad},
-    {"w", "weight", 1}, {"ri", "rotInterpolation", 0}, {"rm", "rotateMode", 0},
+    {"w", "weight", 1}, {"ri", "rotInterpolation", 0}, {"rm", "rotateMode", 0}, {"ro", "rotateOrder", 0},
     {"txm", "translateXMode", 0}, {"tym", "translateYMode", 0}, {"tzm", "translateZMode", 0},
     {"ot", "outTranslate", 0, {"outTranslateX", "outTranslateY", "outTranslateZ"}, kCm},
     {"otx", "outTranslateX", 0, {}, kCm}, {"oty", "outTranslateY", 0, {}, kCm},

@@ -15,9 +15,9 @@
 // centimetres for a distance); MayaNetwork.cpp converts at the plugs where a
 // network meets the rig (MayaAscii.h, "Units").
 //
-// A lowering may refuse an output (a spline ramp, a connected selector, a
-// quaternion blend): it returns null and says why, and the node is "not
-// compiled" by name (docs/maya-nodes.md, "What rigc does not compile").
+// A lowering may refuse an output (an unknown ramp interpolation, a
+// connected selector, a divisor of 0): it returns null and says why, and the
+// node is "not compiled" by name (docs/maya-nodes.md, "What rigc does not compile").
 //
 //===----------------------------------------------------------------------===//
 #pragma once

@@ -95,3 +95,62 @@ for name, m in want.items():
 if bad:
     sys.exit(1)
 print(f"{len(want)} helpers match the independent computation")
+
+
+# --- Utility and matrix nodes: world.ma's block of that name, on the same frames and tolerance.
+# Each helper is a joint at the top, so its world matrix is S * R * T of the channels the nodes
+# write; the nodes' formulas are docs/maya-nodes.md's (Matrices, Node types), written out here.
+def sub3(a, b): return [x - y for x, y in zip(a, b)]
+def dot3(a, b): return sum(x * y for x, y in zip(a, b))
+def unit(v): return [x / length(v) for x in v]
+def cross3(a, b): return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+def lerp(a, b, t): return [x * (1 - t) + y * t for x, y in zip(a, b)]
+def euler_xyz(r):  # degrees: y = asin(-R02), x = atan2(R12, R22), z = atan2(R01, R00) (row vectors)
+    return [math.degrees(v) for v in (math.atan2(r[1][2], r[2][2]), math.asin(-r[0][2]), math.atan2(r[0][1], r[0][0]))]
+def turning(a, b):
+    """The rotation (row vectors) by the angle between a and b about a x b: a * R is along b.
+    Rodrigues: the column-vector I + sin K + (1 - cos) K^2, transposed."""
+    k, c = cross3(unit(a), unit(b)), dot3(unit(a), unit(b))
+    s = length(k)
+    if s < 1e-12:  # parallel (no antiparallel pair in these frames): no rotation
+        return T(0, 0, 0)
+    k = [x / s for x in k]
+    K = [[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]]
+    K2 = [[sum(K[i][m] * K[m][j] for m in range(3)) for j in range(3)] for i in range(3)]
+    M = [[(1 if i == j else 0) + s * K[i][j] + (1 - c) * K2[i][j] for j in range(3)] for i in range(3)]
+    return [[M[j][i] for j in range(3)] + [0] for i in range(3)] + [[0, 0, 0, 1]]
+
+
+sh, el, wr = W["shoulder"], W["elbow"], W["wrist"]
+nodes = {}
+# composeMatrix of dm1's channels is the wrist's matrix again; inverseMatrix inverts it.
+nodes["h_compose"] = inv(wr)
+# The wrist's unit axes as rows (its rotation), transposed, at the elbow's point (1, 0, 0).
+nodes["h_axes"] = place(transpose(rot(wr)), point([1, 0, 0], el))
+nodes["h_point_product"] = T(*point([1, 2, 0], el))
+nodes["h_normal"] = T(*unit(pos(el)))
+distance = length(sub3(pos(wr), pos(sh)))
+nodes["h_distance"] = T(distance * 0.5, distance / 20, distance - 20)
+dot = dot3(unit(row(sh, 1)), unit(row(wr, 0)))
+chosen = distance * 0.5 if distance < 19.99 else dot  # floatCondition: condition ? floatA : floatB
+nodes["h_scalars"] = T(0.25 * distance + 2 * dot, chosen, dot)
+v1, v2 = [1, 2, 3], row(wr, 0)
+angle = math.degrees(math.acos(dot3(unit(v1), unit(v2))))
+nodes["h_angle"] = mul(Rx(angle), T(*unit(cross3(v1, v2))))
+nodes["h_euler"] = turning(row(el, 0), row(wr, 0))
+# pairBlend by channels: the shoulder's world translate and xyz angles to the elbow's, 0.25.
+angles = lerp(euler_xyz(rot(sh)), euler_xyz(rot(el)), 0.25)
+nodes["h_pair_euler"] = place(E(*angles), lerp(pos(sh), pos(el), 0.25))
+# pairBlend by quaternion: 0.3 of the way from the elbow's world rotation to the wrist's along
+# the shorter arc (the rotate order the Euler angles pass through changes nothing).
+nodes["h_pair_quat"] = place(geodesic(rot(el), rot(wr), 0.3), lerp(pos(el), pos(wr), 0.3))
+
+for name, m in nodes.items():
+    flat = [x for r in m for x in r]
+    for k, (g, w) in enumerate(zip(got[name], flat)):
+        if abs(g - w) > 1e-4 * max(1.0, abs(w)):
+            print(f"{name}[{k}]: got {g}, want {w}")
+            bad += 1
+if bad:
+    sys.exit(1)
+print(f"{len(nodes)} utility and matrix node helpers match the independent computation")
