@@ -172,4 +172,48 @@ TEST(MayaMatrixNodes, OnlyAMatrixAttributeReadsAMatrixPlug) {
   EXPECT_NEAR(r.at("h.translateX"), 6, 1e-6);
 }
 
+TEST(MayaMatrixNodes, FloatConditionSelectsFloatAWhenTheConditionIsTrue) {
+  // outFloat = condition ? floatA : floatB with floatA 3, floatB 7 (docs/maya-nodes.md, the
+  // reading the scenes' naming gives): d.tx = 2 (non-zero, true) gives 3, 0 gives 7.
+  const std::string scene = "createNode floatCondition -n \"fc\";\n  setAttr \"._fa\" 3;\n"
+                            "  setAttr \"._fb\" 7;\nconnectAttr \"d.tx\" \"fc._cnd\";\n"
+                            "connectAttr \"fc.of\" \"h.tx\";\n";
+  Rig on(scene, {{"d.translateX", 2.0f}}), off(scene, {{"d.translateX", 0.0f}});
+  ASSERT_TRUE(on.ok && off.ok) << on.err.str() << off.err.str();
+  EXPECT_EQ(on.at("h.translateX"), 3);
+  EXPECT_EQ(off.at("h.translateX"), 7);
+}
+
+TEST(MayaMatrixNodes, AngleBetweenEulerTurnsVector1IntoVector2) {
+  // (1, 0, 0) to (1, 1, 1): q = (v1 x v2, |v1||v2| + v1.v2) = (0, -1, 1, sqrt 3 + 1), s =
+  // 2 / |q|^2 = 1 / (3 + sqrt 3). Row vectors: R01 = R02 = s (sqrt 3 + 1) = 1 / sqrt 3, R00 =
+  // 1 - 2s = 1 / sqrt 3, R12 = -s, R22 = 1 - s; Euler xyz: y = asin(-1 / sqrt 3), x =
+  // atan2(-s, 1 - s) = -15 degrees (tan 15 = 2 - sqrt 3 = s / (1 - s)), z = atan2(1, 1) = 45.
+  Rig r("createNode angleBetween -n \"ab\";\n  setAttr \".v1\" -type \"double3\" 1 0 0;\n"
+        "  setAttr \".v2\" -type \"double3\" 1 1 1;\nconnectAttr \"ab.eu\" \"h.r\";\n"
+        "createNode angleBetween -n \"par\";\n  setAttr \".v1\" -type \"double3\" 0 2 0;\n"
+        "  setAttr \".v2\" -type \"double3\" 0 5 0;\nconnectAttr \"par.eu\" \"p.r\";\n",
+        {});
+  ASSERT_TRUE(r.ok) << r.err.str();
+  const double degrees = 180 / std::acos(-1.0);
+  EXPECT_NEAR(r.at("h.rotateX"), -15, 1e-4);
+  EXPECT_NEAR(r.at("h.rotateY"), -std::asin(1 / std::sqrt(3.0)) * degrees, 1e-4);
+  EXPECT_NEAR(r.at("h.rotateZ"), 45, 1e-4);
+  // Parallel vectors: no rotation (rigc's rule).
+  for (const char *c : {"p.rotateX", "p.rotateY", "p.rotateZ"})
+    EXPECT_NEAR(r.at(c), 0, 1e-6) << c;
+}
+
+TEST(MayaMatrixNodes, QuaternionPairBlendTakesTheShorterArc) {
+  // rotInterpolation 1, weight 0.25, from Rz(0) to Rz(300) = Rz(-60): a quarter of the shorter
+  // arc is Rz(-15) (a channel blend would give 75, the longer arc 75 too).
+  Rig r("createNode pairBlend -n \"pb\";\n  setAttr \".ri\" 1;\n  setAttr \".w\" 0.25;\n"
+        "connectAttr \"d.rz\" \"pb.irz2\";\nconnectAttr \"pb.or\" \"h.r\";\n",
+        {{"d.rotateZ", 300.0f}});
+  ASSERT_TRUE(r.ok) << r.err.str();
+  EXPECT_NEAR(r.at("h.rotateX"), 0, 1e-5);
+  EXPECT_NEAR(r.at("h.rotateY"), 0, 1e-5);
+  EXPECT_NEAR(r.at("h.rotateZ"), -15, 1e-4);
+}
+
 } // namespace
