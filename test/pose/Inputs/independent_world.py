@@ -85,15 +85,21 @@ for k in range(6):
 # multMatrix (wrist.wm * shoulder.wim) through decomposeMatrix: wrist relative to shoulder.
 want["h_rel"] = mul(W["wrist"], inv(W["shoulder"]))
 
-bad = 0
-for name, m in want.items():
-    flat = [x for r in m for x in r]
-    for k, (g, w) in enumerate(zip(got[name], flat)):
-        if abs(g - w) > 1e-4 * max(1.0, abs(w)):
-            print(f"{name}[{k}]: got {g}, want {w}")
-            bad += 1
-if bad:
-    sys.exit(1)
+def check(helpers):
+    """Prints each matrix element of `helpers` that rigc's is off by more than the tolerance;
+    exits 1 if there is one."""
+    bad = 0
+    for name, m in helpers.items():
+        flat = [x for r in m for x in r]
+        for k, (g, w) in enumerate(zip(got[name], flat)):
+            if abs(g - w) > 1e-4 * max(1.0, abs(w)):
+                print(f"{name}[{k}]: got {g}, want {w}")
+                bad += 1
+    if bad:
+        sys.exit(1)
+
+
+check(want)
 print(f"{len(want)} helpers match the independent computation")
 
 
@@ -145,12 +151,5 @@ nodes["h_pair_euler"] = place(E(*angles), lerp(pos(sh), pos(el), 0.25))
 # the shorter arc (the rotate order the Euler angles pass through changes nothing).
 nodes["h_pair_quat"] = place(geodesic(rot(el), rot(wr), 0.3), lerp(pos(el), pos(wr), 0.3))
 
-for name, m in nodes.items():
-    flat = [x for r in m for x in r]
-    for k, (g, w) in enumerate(zip(got[name], flat)):
-        if abs(g - w) > 1e-4 * max(1.0, abs(w)):
-            print(f"{name}[{k}]: got {g}, want {w}")
-            bad += 1
-if bad:
-    sys.exit(1)
+check(nodes)
 print(f"{len(nodes)} utility and matrix node helpers match the independent computation")
