@@ -10,7 +10,9 @@
 //           Q_i = E(tor_i, tro_i) * L_i * rot(tpm_i),
 //           P_i = (tot_i * L_i + tt_i + trp_i + trt_i, 1) * tpm_i  (parentConstraint)
 // and the blends P = sum w_i p_i / W, Q = the sequential slerp of the Q_i by
-// w_i / W. docs/maya-nodes.md, "Constraints", gives each formula's source.
+// w_i / W (Shortest, Longest) or their normalized weighted sum (Average);
+// with enableRestPosition on, the rest channels where W = 0.
+// docs/maya-nodes.md, "Constraints", gives each formula's source.
 //
 // Every value several outputs read (a target's rotation, its quaternion, a
 // step of the blend, the driven object's rotation) is a stage of its own,
@@ -21,6 +23,7 @@
 
 #include "frontend/MayaMatrix.h"
 #include "frontend/MayaMatrixNodes.h"
+#include "frontend/MayaScene.h"
 
 #include <cmath>
 #include <cstdio>
@@ -52,9 +55,12 @@ std::string targetKey(unsigned i, std::string_view child) {
 /// The axis index of an output's last letter (`constraintRotateY` -> 1).
 int axis(std::string_view output) { return output.back() - 'X'; }
 
-/// The targets of a constraint (the element indices of `.target`).
+/// The targets of a constraint (the element indices of `.target`), W when
+/// every weight is a constant, and whether enableRestPosition is on.
 struct Targets {
   std::vector<unsigned> index;
+  std::optional<double> constantTotal;
+  bool rest = false;
 };
 
 /// The targets' weights and W, their sum, read in the function being built
@@ -75,9 +81,9 @@ Weights weightsOf(MayaNodeInputs &in, MatrixAlgebra &A, const Targets &t) {
   return w;
 }
 
-/// False, with `refusal`, when there is no target or the weights are
-/// constants that sum to 0 (Maya then shows the rest position, or nothing
-/// its sources document) or one is negative (below the alias's `-min 0`).
+/// False, with `refusal`, when there is no target, enableRestPosition is
+/// connected, the weights are constants that sum to 0 with it off (what Maya
+/// shows then is not documented) or one is negative (below `-min 0`).
 bool readTargets(MayaNodeInputs &in, Targets &t, std::string &refusal) {
   t.index = in.indices("target");
   if (t.index.empty()) {
@@ -88,6 +94,10 @@ bool readTargets(MayaNodeInputs &in, Targets &t, std::string &refusal) {
     refusal = "it has more than " + std::to_string(kMaxTargets) + " targets";
     return false;
   }
+  int rest;
+  if (!constantEnum(in, "enableRestPosition", 1, rest, refusal))
+    return false;
+  t.rest = rest == 1;
   bool constant = true;
   double sum = 0;
   for (unsigned i : t.index) {
@@ -103,12 +113,34 @@ bool readTargets(MayaNodeInputs &in, Targets &t, std::string &refusal) {
       constant = false;
     }
   }
-  if (constant && sum == 0) {
-    refusal = "its target weights sum to 0, where Maya holds the rest position (enableRestPosition), "
-              "which rigc does not compile";
+  if (constant)
+    t.constantTotal = sum;
+  if (constant && sum == 0 && !t.rest) {
+    refusal = "its target weights sum to 0 with its .enableRestPosition off, where what Maya shows is not "
+              "documented (with it on, the rest position)";
     return false;
   }
   return true;
+}
+
+/// Output `output` where the weights sum to 0 and enableRestPosition is on:
+/// the rest channel `rest` + the output's axis letter (`restTranslateX`, a
+/// value of the driven object's channel, docs/maya-nodes.md, "Rest
+/// position"), else `blended()`. Constant weights fold the choice; others
+/// select on W == 0 at run time (the blend divides by W).
+ExprPtr restOr(MayaNodeInputs &in, const Targets &t, const std::string &rest, std::string_view output,
+               const std::function<ExprPtr()> &blended) {
+  if (!t.rest || (t.constantTotal && *t.constantTotal != 0))
+    return blended();
+  ExprPtr restValue = in.value(rest + output.back());
+  if (t.constantTotal)
+    return restValue;
+  ExprPtr value = blended();
+  if (!value)
+    return nullptr;
+  MatrixAlgebra A = algebra(in);
+  ExprPtr atRest = binary(ast::BinaryOp::Eq, std::move(weightsOf(in, A, t).total), A.number(0));
+  return ternary(std::move(atRest), std::move(restValue), std::move(value));
 }
 
 /// A stage's values as a matrix of atoms (its first 16).
@@ -166,14 +198,18 @@ Vector3Exprs weightedMean(MayaNodeInputs &in, MatrixAlgebra &A, const Targets &t
   return sum;
 }
 
+/// How the targets' rotations blend (interpType 1, 2, 3).
+enum class Blend { Average, Shortest, Longest };
+
 /// interpType: what a blend of `targets` rotations by it is, or a refusal.
-/// 2 Shortest and 3 Longest slerp; 1 Average's formula is not documented;
-/// 0 No Flip and 4 Cache read the previous evaluation or a cache.
-bool interpolation(MayaNodeInputs &in, size_t targets, bool &longest, std::string &refusal) {
+/// 2 Shortest and 3 Longest slerp; 1 Average sums quaternions (rigc's
+/// stated reading, its formula not being documented); 0 No Flip and 4
+/// Cache read the previous evaluation or a cache.
+bool interpolation(MayaNodeInputs &in, size_t targets, Blend &blend, std::string &refusal) {
   int mode;
   if (!constantEnum(in, "interpType", 4, mode, refusal))
     return false;
-  longest = mode == 3;
+  blend = mode == 1 ? Blend::Average : mode == 3 ? Blend::Longest : Blend::Shortest;
   if (mode == 4) {
     refusal = "its .interpType is 4 (Cache), which reads a cached interpolation, state a compiled rig "
               "does not keep";
@@ -186,11 +222,6 @@ bool interpolation(MayaNodeInputs &in, size_t targets, bool &longest, std::strin
               "evaluation, state a compiled rig does not keep";
     return false;
   }
-  if (mode == 1) {
-    refusal = "its .interpType is 1 (Average) with more than one target, and Maya's formula for that "
-              "average is not documented (2, Shortest, is)";
-    return false;
-  }
   if (mode == 3 && targets > 2) {
     refusal = "its .interpType is 3 (Longest) with more than two targets, which is not documented";
     return false;
@@ -200,8 +231,8 @@ bool interpolation(MayaNodeInputs &in, size_t targets, bool &longest, std::strin
 
 /// readTargets and interpolation for a constraint that blends rotations,
 /// and each target's rotate order checked a constant before any stage is built.
-bool readRotationTargets(MayaNodeInputs &in, Targets &t, bool &longest, std::string &refusal) {
-  if (!readTargets(in, t, refusal) || !interpolation(in, t.index.size(), longest, refusal))
+bool readRotationTargets(MayaNodeInputs &in, Targets &t, Blend &blend, std::string &refusal) {
+  if (!readTargets(in, t, refusal) || !interpolation(in, t.index.size(), blend, refusal))
     return false;
   for (unsigned i : t.index)
     if (int order; !constantEnum(in, targetKey(i, "targetRotateOrder"), 5, order, refusal))
@@ -245,10 +276,36 @@ std::array<ExprPtr, 4> slerp(MatrixAlgebra &A, const std::vector<ExprPtr> &a, co
   return q;
 }
 
+/// Average: sum_i w_i s_i q_i with s_i = -1 where q_0 . q_i < 0, else 1
+/// (each q_i on q_0's side), as quaternionRotation takes it: normalized.
+std::vector<ExprPtr> weightedQuaternionSum(MayaNodeInputs &in, MatrixAlgebra &A, const Targets &t,
+                                           const std::function<std::vector<ExprPtr>(size_t)> &quaternionOf) {
+  const Weights w = weightsOf(in, A, t);
+  std::vector<ExprPtr> q0 = quaternionOf(0), sum(4);
+  for (ExprPtr &e : q0)
+    e = in.bind(std::move(e));
+  for (int k = 0; k < 4; ++k)
+    sum[k] = A.mul(clone(*w.weight[0]), clone(*q0[k]));
+  for (size_t n = 1; n < t.index.size(); ++n) {
+    std::vector<ExprPtr> q = quaternionOf(n);
+    ExprPtr d = A.number(0);
+    for (int k = 0; k < 4; ++k) {
+      q[k] = in.bind(std::move(q[k]));
+      d = A.add(std::move(d), A.mul(clone(*q0[k]), clone(*q[k])));
+    }
+    ExprPtr side = A.atom(ternary(binary(ast::BinaryOp::Lt, std::move(d), A.number(0)), A.number(-1), A.number(1)));
+    ExprPtr weight = A.atom(A.mul(std::move(side), clone(*w.weight[n])));
+    for (int k = 0; k < 4; ++k)
+      sum[k] = A.add(std::move(sum[k]), A.mul(clone(*weight), clone(*q[k])));
+  }
+  return sum;
+}
+
 /// The blend of the targets' world rotations `world(n)` (a stage each):
-/// the one target's rotation, else q = q_0 and, for each further target i,
-/// q = slerp(q, q_i, w_i / W) (docs/maya-nodes.md, "Blending rotations").
-MatrixExprs blendRotations(MayaNodeInputs &in, MatrixAlgebra &A, const Targets &t, bool longest,
+/// the one target's rotation, else by `blend`: the weighted quaternion sum
+/// (Average), or q = q_0 and, for each further target i, q = slerp(q, q_i,
+/// w_i / W) (docs/maya-nodes.md, "Blending rotations").
+MatrixExprs blendRotations(MayaNodeInputs &in, MatrixAlgebra &A, const Targets &t, Blend blend,
                            const std::function<std::vector<ExprPtr>(size_t)> &world) {
   if (t.index.size() == 1)
     return matrixOf(in, world(0));
@@ -256,6 +313,14 @@ MatrixExprs blendRotations(MayaNodeInputs &in, MatrixAlgebra &A, const Targets &
     return in.staged("target" + std::to_string(t.index[n]) + ".quaternion",
                      [&] { return toVector(A.quaternion(matrixOf(in, world(n)))); });
   };
+  if (blend == Blend::Average) {
+    std::vector<ExprPtr> q = in.staged("average", [&] { return weightedQuaternionSum(in, A, t, quaternionOf); });
+    std::array<ExprPtr, 4> atoms;
+    for (int k = 0; k < 4; ++k)
+      atoms[k] = in.bind(std::move(q[k]));
+    return A.quaternionRotation(atoms);
+  }
+  const bool longest = blend == Blend::Longest;
   // Each step reads the one before through its plugs (a stage's values are
   // reads in the function that asks for them).
   std::function<std::vector<ExprPtr>(size_t)> blended = [&](size_t n) {
@@ -336,95 +401,8 @@ Vector3Exprs targetPivotLocal(MayaNodeInputs &in, MatrixAlgebra &A, unsigned i) 
   return v;
 }
 
-} // namespace
-
-// pointConstraint: ct = (sum_i w_i p_i / W) * cpim + offset * polarity - crp - crt.
-ExprPtr pointConstraint(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
-  Targets t;
-  if (!readTargets(in, t, refusal))
-    return nullptr;
-  MatrixAlgebra A = algebra(in);
-  return drivenTranslate(in, output, [&] {
-    return weightedMean(in, A, t, [&](size_t n) {
-      const unsigned i = t.index[n];
-      return transformed(A, targetPivotLocal(in, A, i), readMatrix(in, targetKey(i, "targetParentMatrix")), true);
-    });
-  }, true);
-}
-
-// orientConstraint: E(cr, cro) = E(offset, xyz) * blend(Q_i) * rot(cpim) * E(cjo)^-1.
-ExprPtr orientConstraint(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
-  Targets t;
-  bool longest;
-  if (!readRotationTargets(in, t, longest, refusal))
-    return nullptr;
-  MatrixAlgebra A = algebra(in);
-  auto world = [&](size_t n) {
-    const unsigned i = t.index[n];
-    return in.staged("target" + std::to_string(i) + ".rotation", [&] {
-      MatrixExprs local;
-      std::string unused;
-      targetLocal(in, A, i, local, unused);
-      const std::string key = targetKey(i, "targetParentMatrix");
-      return toVector(A.multiply(local, rotationOf(in, A, key, "target" + std::to_string(i) + ".tpm")));
-    });
-  };
-  return drivenRotate(in, output, [&] {
-    MatrixExprs offset;
-    std::string unused;
-    eulerOf(in, A, "offset", "", offset, unused);
-    return A.multiply(offset, blendRotations(in, A, t, longest, world));
-  }, refusal);
-}
-
-// parentConstraint: ct = (sum_i w_i P_i / W) * cpim - crp - crt;
-// E(cr, cro) = blend(Q_i) * rot(cpim) * E(cjo)^-1.
-ExprPtr parentConstraint(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
-  Targets t;
-  bool longest;
-  if (!readRotationTargets(in, t, longest, refusal))
-    return nullptr;
-  MatrixAlgebra A = algebra(in);
-  auto local = [&](unsigned i) { // L_i, a stage
-    return matrixOf(in, in.staged("target" + std::to_string(i) + ".local", [&] {
-      MatrixExprs l;
-      std::string unused;
-      targetLocal(in, A, i, l, unused);
-      return toVector(std::move(l));
-    }));
-  };
-  if (output.starts_with("constraintTranslate"))
-    return drivenTranslate(in, output, [&] {
-      return weightedMean(in, A, t, [&](size_t n) {
-        const unsigned i = t.index[n];
-        Vector3Exprs offset = transformed(A, readVector(in, targetKey(i, "targetOffsetTranslate")), local(i), false);
-        Vector3Exprs pivot = targetPivotLocal(in, A, i);
-        for (int k = 0; k < 3; ++k)
-          pivot[k] = A.atom(A.add(std::move(pivot[k]), std::move(offset[k])));
-        return transformed(A, pivot, readMatrix(in, targetKey(i, "targetParentMatrix")), true);
-      });
-    }, false);
-  auto world = [&](size_t n) {
-    const unsigned i = t.index[n];
-    return in.staged("target" + std::to_string(i) + ".rotation", [&] {
-      MatrixExprs offset;
-      std::string unused;
-      eulerOf(in, A, targetKey(i, "targetOffsetRotate"), targetKey(i, "targetRotateOrder"), offset, unused);
-      MatrixExprs m = A.multiply(offset, local(i));
-      const std::string key = targetKey(i, "targetParentMatrix");
-      return toVector(A.multiply(m, rotationOf(in, A, key, "target" + std::to_string(i) + ".tpm")));
-    });
-  };
-  return drivenRotate(in, output, [&] { return blendRotations(in, A, t, longest, world); }, refusal);
-}
-
-// scaleConstraint: cs_k = (prod_i S_ik^(w_i / W)) * scale_k(cpim) * offset_k
-// with S_i = ts_i * scale(tpm_i) (a weighted geometric mean).
-ExprPtr scaleConstraint(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
-  Targets t;
-  if (!readTargets(in, t, refusal))
-    return nullptr;
-  MatrixAlgebra A = algebra(in);
+/// cs_k of scaleConstraint's formula (a stage for the three).
+ExprPtr blendedScale(MayaNodeInputs &in, MatrixAlgebra &A, const Targets &t, std::string_view output) {
   auto scaleOf = [&](const std::string &key, const std::string &name) {
     return A.decompose([&](int i) { return readRow(in, key, i); },
                        [&](const std::string &n, const std::function<std::vector<ExprPtr>()> &make) {
@@ -468,13 +446,219 @@ ExprPtr scaleConstraint(MayaNodeInputs &in, std::string_view output, std::string
   return std::move(s[axis(output)]);
 }
 
+} // namespace
+
+// pointConstraint: ct = (sum_i w_i p_i / W) * cpim + offset * polarity - crp - crt.
+ExprPtr pointConstraint(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
+  Targets t;
+  if (!readTargets(in, t, refusal))
+    return nullptr;
+  MatrixAlgebra A = algebra(in);
+  return restOr(in, t, "restTranslate", output, [&] {
+    return drivenTranslate(in, output, [&] {
+      return weightedMean(in, A, t, [&](size_t n) {
+        const unsigned i = t.index[n];
+        return transformed(A, targetPivotLocal(in, A, i), readMatrix(in, targetKey(i, "targetParentMatrix")), true);
+      });
+    }, true);
+  });
+}
+
+// orientConstraint: E(cr, cro) = E(offset, xyz) * blend(Q_i) * rot(cpim) * E(cjo)^-1.
+ExprPtr orientConstraint(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
+  Targets t;
+  Blend blend;
+  if (!readRotationTargets(in, t, blend, refusal))
+    return nullptr;
+  MatrixAlgebra A = algebra(in);
+  auto world = [&](size_t n) {
+    const unsigned i = t.index[n];
+    return in.staged("target" + std::to_string(i) + ".rotation", [&] {
+      MatrixExprs local;
+      std::string unused;
+      targetLocal(in, A, i, local, unused);
+      const std::string key = targetKey(i, "targetParentMatrix");
+      return toVector(A.multiply(local, rotationOf(in, A, key, "target" + std::to_string(i) + ".tpm")));
+    });
+  };
+  return restOr(in, t, "restRotate", output, [&] {
+    return drivenRotate(in, output, [&] {
+      MatrixExprs offset;
+      std::string unused;
+      eulerOf(in, A, "offset", "", offset, unused);
+      return A.multiply(offset, blendRotations(in, A, t, blend, world));
+    }, refusal);
+  });
+}
+
+// parentConstraint: ct = (sum_i w_i P_i / W) * cpim - crp - crt;
+// E(cr, cro) = blend(Q_i) * rot(cpim) * E(cjo)^-1.
+ExprPtr parentConstraint(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
+  Targets t;
+  Blend blend;
+  if (!readRotationTargets(in, t, blend, refusal))
+    return nullptr;
+  MatrixAlgebra A = algebra(in);
+  auto local = [&](unsigned i) { // L_i, a stage
+    return matrixOf(in, in.staged("target" + std::to_string(i) + ".local", [&] {
+      MatrixExprs l;
+      std::string unused;
+      targetLocal(in, A, i, l, unused);
+      return toVector(std::move(l));
+    }));
+  };
+  if (output.starts_with("constraintTranslate"))
+    return restOr(in, t, "restTranslate", output, [&] {
+      return drivenTranslate(in, output, [&] {
+        return weightedMean(in, A, t, [&](size_t n) {
+          const unsigned i = t.index[n];
+          Vector3Exprs offset = transformed(A, readVector(in, targetKey(i, "targetOffsetTranslate")), local(i), false);
+          Vector3Exprs pivot = targetPivotLocal(in, A, i);
+          for (int k = 0; k < 3; ++k)
+            pivot[k] = A.atom(A.add(std::move(pivot[k]), std::move(offset[k])));
+          return transformed(A, pivot, readMatrix(in, targetKey(i, "targetParentMatrix")), true);
+        });
+      }, false);
+    });
+  auto world = [&](size_t n) {
+    const unsigned i = t.index[n];
+    return in.staged("target" + std::to_string(i) + ".rotation", [&] {
+      MatrixExprs offset;
+      std::string unused;
+      eulerOf(in, A, targetKey(i, "targetOffsetRotate"), targetKey(i, "targetRotateOrder"), offset, unused);
+      MatrixExprs m = A.multiply(offset, local(i));
+      const std::string key = targetKey(i, "targetParentMatrix");
+      return toVector(A.multiply(m, rotationOf(in, A, key, "target" + std::to_string(i) + ".tpm")));
+    });
+  };
+  return restOr(in, t, "restRotate", output, [&] {
+    return drivenRotate(in, output, [&] { return blendRotations(in, A, t, blend, world); }, refusal);
+  });
+}
+
+// scaleConstraint: cs_k = (prod_i S_ik^(w_i / W)) * scale_k(cpim) * offset_k
+// with S_i = ts_i * scale(tpm_i) (a weighted geometric mean).
+ExprPtr scaleConstraint(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
+  Targets t;
+  if (!readTargets(in, t, refusal))
+    return nullptr;
+  MatrixAlgebra A = algebra(in);
+  return restOr(in, t, "restScale", output, [&] { return blendedScale(in, A, t, output); });
+}
+
+
+namespace {
+
+/// Below these a direction is taken as none (docs/maya-nodes.md, "Degenerate
+/// aims"): a target closer to the pivot than 1e-4 (|d|^2 < 1e-8), and a
+/// second vector whose part orthogonal to the first is within 1e-4 of its
+/// length, well above float32's noise in a difference of parallel vectors.
+constexpr double kShortSquared = 1e-8;
+constexpr double kParallelSquared = 1e-8;
+
+ExprPtr absOf(MatrixAlgebra &A, const ExprPtr &x) {
+  std::vector<ExprPtr> arg;
+  arg.push_back(clone(*x));
+  return A.atom(A.call("abs", std::move(arg)));
+}
+
+/// For unit x: the first unit axis e_k (X, then Y, then Z) with |x_k| < 0.6
+/// (one always is: three components of 0.6 or more would make |x| > 1), made
+/// orthogonal to x: e_k - x_k x, of length 0.8 or more. A fixed order with a
+/// margin, so float32 noise in an axis-aligned x (the usual degenerate aim)
+/// cannot change the axis, as "the smallest |x_k|" would between two zeros.
+Vector3Exprs fallbackPerpendicular(MatrixAlgebra &A, const Vector3Exprs &x) {
+  auto small = [&](int k) { return binary(ast::BinaryOp::Lt, absOf(A, x[k]), A.number(0.6)); };
+  ExprPtr e[3];
+  e[0] = A.atom(ternary(small(0), A.number(1), A.number(0)));
+  e[1] = A.atom(ternary(small(0), A.number(0), ternary(small(1), A.number(1), A.number(0))));
+  e[2] = A.atom(A.sub(A.sub(A.number(1), clone(*e[0])), clone(*e[1])));
+  ExprPtr along = A.atom(A.dot3(e, x.data()));
+  Vector3Exprs v;
+  for (int k = 0; k < 3; ++k)
+    v[k] = A.atom(A.sub(clone(*e[k]), A.mul(clone(*along), clone(*x[k]))));
+  return v;
+}
+
+/// `v`, or `instead` where `degenerate` (a condition atom), per component.
+Vector3Exprs chosen(MatrixAlgebra &A, const ExprPtr &degenerate, const Vector3Exprs &instead, const Vector3Exprs &v) {
+  Vector3Exprs r;
+  for (int k = 0; k < 3; ++k)
+    r[k] = A.atom(ternary(clone(*degenerate), clone(*instead[k]), clone(*v[k])));
+  return r;
+}
+
+/// The orthonormal frame of rows x', y', x' x y' with x' = x / |x| and y'
+/// = y made orthogonal to x', normalized. Where y is (within 1e-4) along x
+/// or zero, y' is fallbackPerpendicular(x') instead.
+MatrixExprs aimFrame(MatrixAlgebra &A, const Vector3Exprs &x, const Vector3Exprs &y) {
+  Vector3Exprs a = normalized(A, x);
+  ExprPtr along = A.atom(A.dot3(y.data(), a.data()));
+  Vector3Exprs v;
+  for (int k = 0; k < 3; ++k)
+    v[k] = A.atom(A.sub(clone(*y[k]), A.mul(clone(*along), clone(*a[k]))));
+  ExprPtr parallel = A.atom(binary(ast::BinaryOp::Le, A.dot3(v.data(), v.data()),
+                                   A.mul(A.number(kParallelSquared), A.dot3(y.data(), y.data()))));
+  Vector3Exprs b = normalized(A, chosen(A, parallel, fallbackPerpendicular(A, a), v)), c = cross(A, a, b);
+  MatrixExprs m = A.identity();
+  for (int k = 0; k < 3; ++k) {
+    m[k] = std::move(a[k]);
+    m[4 + k] = std::move(b[k]);
+    m[8 + k] = std::move(c[k]);
+  }
+  return m;
+}
+
+/// worldUpType none: the least rotation taking unit a to unit d (the
+/// great-circle one, no twist about it): q = (a x h, a . h) with h the unit
+/// bisector of a and d; where d is (within 1e-4) opposite a, h is
+/// fallbackPerpendicular(a), a half turn about a x h.
+MatrixExprs greatCircle(MatrixAlgebra &A, const Vector3Exprs &a, const Vector3Exprs &d) {
+  Vector3Exprs m;
+  for (int k = 0; k < 3; ++k)
+    m[k] = A.atom(A.add(clone(*a[k]), clone(*d[k])));
+  ExprPtr opposite = A.atom(binary(ast::BinaryOp::Lt, A.dot3(m.data(), m.data()), A.number(kShortSquared)));
+  Vector3Exprs h = normalized(A, chosen(A, opposite, fallbackPerpendicular(A, a), m));
+  Vector3Exprs axis = cross(A, a, h);
+  std::array<ExprPtr, 4> q{std::move(axis[0]), std::move(axis[1]), std::move(axis[2]), A.atom(A.dot3(a.data(), h.data()))};
+  return A.quaternionRotation(q);
+}
+
+/// The scene's up axis for worldUpType scene, (0, 1, 0) or (0, 0, 1): Maya
+/// keeps a scene's up axis in a script node `upAxisScriptNode` whose
+/// before-script runs `upAxis -ax "z"` (or "y"); a scene without one is Y
+/// up, the preferences' default. False with `refusal` when the node's
+/// script names neither.
+bool sceneUp(const MayaScene &scene, Vector3Exprs &up, MatrixAlgebra &A, std::string &refusal) {
+  bool z = false;
+  auto [first, last] = scene.byName.equal_range("upAxisScriptNode");
+  for (auto it = first; it != last; ++it) {
+    const MayaNode &n = scene.nodes[it->second];
+    if (n.type != "script")
+      continue;
+    const MayaSetAttr *before = n.lastSet("b", "before");
+    const std::string text = before && !before->values.empty() ? before->values[0].text : "";
+    z = text.find("upAxis -ax \"z\"") != std::string::npos;
+    if (!z && text.find("upAxis -ax \"y\"") == std::string::npos) {
+      refusal = "its .worldUpType is 0 (scene), and the scene's upAxisScriptNode runs neither upAxis -ax \"y\" "
+                "nor upAxis -ax \"z\", which is where rigc reads the scene's up axis";
+      return false;
+    }
+  }
+  up = {A.number(0), A.number(z ? 0 : 1), A.number(z ? 1 : 0)};
+  return true;
+}
+
+} // namespace
+
 // aimConstraint, in the driven object's parent space: d = P * cpim - (ct +
-// crp + crt) toward the target point P; the up direction w by worldUpType
-// (1 object: pos(wum) * cpim - (ct + crp + crt); 2 objectrotation:
-// (wu * wum) * cpim as a vector; 3 vector: wu * cpim as a vector); frames
-// A = rows(a', u', a' x u') of the aim and up vectors and B = rows(d', w',
-// d' x w') (each second row made orthogonal to the first, both normalized);
-// E(cr, cro) = E(offset, xyz) * A^T * B * E(cjo, xyz)^-1.
+// crp + crt) toward the target point P, or the aimVector where |d| < 1e-4;
+// the up direction w by worldUpType (0 scene: the scene's up axis * cpim
+// as a vector; 1 object: pos(wum) * cpim - (ct + crp + crt); 2
+// objectrotation: (wu * wum) * cpim as a vector; 3 vector: wu * cpim as a
+// vector); frames A = aimFrame(aimVector, upVector), B = aimFrame(d, w);
+// E(cr, cro) = E(offset, xyz) * A^T * B * E(cjo, xyz)^-1, with
+// greatCircle(a', d') for A^T * B under 4 none.
 ExprPtr aimConstraint(MayaNodeInputs &in, std::string_view output, std::string &refusal) {
   Targets t;
   if (!readTargets(in, t, refusal))
@@ -486,29 +670,10 @@ ExprPtr aimConstraint(MayaNodeInputs &in, std::string_view output, std::string &
   }
   if (!constantEnum(in, "worldUpType", 4, up, refusal))
     return nullptr;
-  if (up == 0 || up == 4) {
-    refusal = up == 0 ? "its .worldUpType is 0 (scene), whose up axis rigc does not read from the scene"
-                      : "its .worldUpType is 4 (none), which keeps the previous evaluation's twist, state a "
-                        "compiled rig does not keep";
-    return nullptr;
-  }
   MatrixAlgebra A = algebra(in);
-  // An orthonormal frame of rows (x, y orthogonalized, x cross y).
-  auto frame = [&](const Vector3Exprs &x, const Vector3Exprs &y) {
-    Vector3Exprs a = normalized(A, x);
-    ExprPtr along = A.atom(A.dot3(y.data(), a.data()));
-    Vector3Exprs v;
-    for (int k = 0; k < 3; ++k)
-      v[k] = A.atom(A.sub(clone(*y[k]), A.mul(clone(*along), clone(*a[k]))));
-    Vector3Exprs b = normalized(A, v), c = cross(A, a, b);
-    MatrixExprs m = A.identity();
-    for (int k = 0; k < 3; ++k) {
-      m[k] = std::move(a[k]);
-      m[4 + k] = std::move(b[k]);
-      m[8 + k] = std::move(c[k]);
-    }
-    return m;
-  };
+  Vector3Exprs sceneAxis;
+  if (up == 0 && !sceneUp(in.scene(), sceneAxis, A, refusal))
+    return nullptr;
   // Stages: the aim and up directions, then the frame they make (the
   // bytecode is a tree; a normalization of a product of matrices unfolds).
   auto directions = [&] {
@@ -527,13 +692,17 @@ ExprPtr aimConstraint(MayaNodeInputs &in, std::string_view output, std::string &
         const unsigned i = t.index[n];
         return transformed(A, targetPivotLocal(in, A, i), readMatrix(in, targetKey(i, "targetParentMatrix")), true);
       }), cpim, true));
+      ExprPtr atPivot = A.atom(binary(ast::BinaryOp::Lt, A.dot3(d.data(), d.data()), A.number(kShortSquared)));
+      std::vector<ExprPtr> v = toVector(chosen(A, atPivot, readVector(in, "aimVector"), d));
+      if (up == 4)
+        return v; // no up direction
       MatrixExprs upMatrix = readMatrix(in, "worldUpMatrix");
       Vector3Exprs origin{clone(*upMatrix[12]), clone(*upMatrix[13]), clone(*upMatrix[14])};
-      Vector3Exprs w = up == 1 ? fromPivot(transformed(A, origin, cpim, true))
-                               : transformed(A, up == 2 ? transformed(A, readVector(in, "worldUpVector"), upMatrix, false)
-                                                        : readVector(in, "worldUpVector"),
-                                             cpim, false);
-      std::vector<ExprPtr> v = toVector(std::move(d));
+      Vector3Exprs w = up == 1   ? fromPivot(transformed(A, origin, cpim, true))
+                       : up == 0 ? transformed(A, sceneAxis, cpim, false)
+                                 : transformed(A, up == 2 ? transformed(A, readVector(in, "worldUpVector"), upMatrix, false)
+                                                          : readVector(in, "worldUpVector"),
+                                               cpim, false);
       for (ExprPtr &e : w)
         v.push_back(std::move(e));
       return v;
@@ -543,20 +712,26 @@ ExprPtr aimConstraint(MayaNodeInputs &in, std::string_view output, std::string &
     return matrixOf(in, in.staged("frame", [&] {
       std::vector<ExprPtr> v = directions();
       Vector3Exprs d, w;
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < 3; ++k)
         d[k] = in.bind(std::move(v[k]));
+      if (up == 4)
+        return toVector(greatCircle(A, normalized(A, readVector(in, "aimVector")), normalized(A, d)));
+      for (int k = 0; k < 3; ++k)
         w[k] = in.bind(std::move(v[3 + k]));
-      }
-      return toVector(frame(d, w));
+      return toVector(aimFrame(A, d, w));
     }));
   };
-  return drivenRotate(in, output, [&] {
-    MatrixExprs offset;
-    std::string unused;
-    eulerOf(in, A, "offset", "", offset, unused);
-    MatrixExprs aim = A.multiply(A.transpose(frame(readVector(in, "aimVector"), readVector(in, "upVector"))), aimed());
-    return A.multiply(offset, aim);
-  }, refusal, false);
+  return restOr(in, t, "restRotate", output, [&] {
+    return drivenRotate(in, output, [&] {
+      MatrixExprs offset;
+      std::string unused;
+      eulerOf(in, A, "offset", "", offset, unused);
+      if (up == 4)
+        return A.multiply(offset, aimed());
+      MatrixExprs aim = A.multiply(A.transpose(aimFrame(A, readVector(in, "aimVector"), readVector(in, "upVector"))), aimed());
+      return A.multiply(offset, aim);
+    }, refusal, false);
+  });
 }
 
 } // namespace rigc::frontend::constraints

@@ -657,25 +657,32 @@ constexpr std::string_view kOutFloat[] = {"outFloat"};
 #define CONSTRAINED_ROTATION                                                                       \
   {"cro", "constraintRotateOrder", 0}, XYZ_UNIT("cjo", "constraintJointOrient", kRad),              \
       {"int", "interpType", 1}
+// The rest position (docs/maya-nodes.md, "Rest position"): enableRestPosition's
+// default off is inferred (Maya's command writes `.erp yes` on every constraint it
+// makes); restScale's short name is not found, and its default 1 is inferred.
+#define REST_ENABLE {"erp", "enableRestPosition", 0}
+#define REST_TRANSLATE XYZ_UNIT("rst", "restTranslate", kCm)
+#define REST_ROTATE XYZ_UNIT("rsrr", "restRotate", kRad)
 
 constexpr MayaNodeAttr kPointConstraint[] = {
     TARGET_PLACE, CONSTRAINED_PLACE, XYZ_UNIT("o", "offset", kCm),
     {"constraintOffsetPolarity", "constraintOffsetPolarity", 1},
-    XYZ_UNIT("ct", "constraintTranslate", kCm)};
+    XYZ_UNIT("ct", "constraintTranslate", kCm), REST_ENABLE, REST_TRANSLATE};
 constexpr std::string_view kConstraintTranslateOut[] = {"constraintTranslateX", "constraintTranslateY",
                                                         "constraintTranslateZ"};
 
 constexpr MayaNodeAttr kOrientConstraint[] = {
     {"tg", "target", 0}, MATRIX("tpm", "targetParentMatrix"), {"tw", "targetWeight", 1}, TARGET_ROTATION,
     MATRIX("cpim", "constraintParentInverseMatrix"), CONSTRAINED_ROTATION, XYZ_UNIT("o", "offset", kRad),
-    XYZ_UNIT("cr", "constraintRotate", kRad)};
+    XYZ_UNIT("cr", "constraintRotate", kRad), REST_ENABLE, REST_ROTATE};
 constexpr std::string_view kConstraintRotateOut[] = {"constraintRotateX", "constraintRotateY",
                                                      "constraintRotateZ"};
 
 constexpr MayaNodeAttr kParentConstraint[] = {
     TARGET_PLACE, TARGET_ROTATION, XYZ_UNIT("tot", "targetOffsetTranslate", kCm),
     XYZ_UNIT("tor", "targetOffsetRotate", kRad), XYZ("ts", "targetScale", 1), CONSTRAINED_PLACE,
-    CONSTRAINED_ROTATION, XYZ_UNIT("ct", "constraintTranslate", kCm), XYZ_UNIT("cr", "constraintRotate", kRad)};
+    CONSTRAINED_ROTATION, XYZ_UNIT("ct", "constraintTranslate", kCm), XYZ_UNIT("cr", "constraintRotate", kRad),
+    REST_ENABLE, REST_TRANSLATE, REST_ROTATE};
 constexpr std::string_view kParentConstraintOut[] = {
     "constraintTranslateX", "constraintTranslateY", "constraintTranslateZ",
     "constraintRotateX",    "constraintRotateY",    "constraintRotateZ"};
@@ -683,7 +690,7 @@ constexpr std::string_view kParentConstraintOut[] = {
 constexpr MayaNodeAttr kScaleConstraint[] = {
     {"tg", "target", 0}, MATRIX("tpm", "targetParentMatrix"), {"tw", "targetWeight", 1},
     XYZ("ts", "targetScale", 1), MATRIX("cpim", "constraintParentInverseMatrix"), XYZ("o", "offset", 1),
-    XYZ("cs", "constraintScale", 0)};
+    XYZ("cs", "constraintScale", 0), REST_ENABLE, XYZ_LONG("restScale", 1)};
 constexpr std::string_view kConstraintScaleOut[] = {"constraintScaleX", "constraintScaleY", "constraintScaleZ"};
 
 // aimVector's (1, 0, 0), upVector's and worldUpVector's (0, 1, 0) defaults are the
@@ -697,12 +704,16 @@ constexpr MayaNodeAttr kAimConstraint[] = {
     {"ux", "upVectorX", 0}, {"uy", "upVectorY", 1}, {"uz", "upVectorZ", 0},
     {"wu", "worldUpVector", 0, {"worldUpVectorX", "worldUpVectorY", "worldUpVectorZ"}},
     {"wux", "worldUpVectorX", 0}, {"wuy", "worldUpVectorY", 1}, {"wuz", "worldUpVectorZ", 0},
-    {"wut", "worldUpType", 0}, MATRIX("wum", "worldUpMatrix"), XYZ_UNIT("cr", "constraintRotate", kRad)};
+    {"wut", "worldUpType", 0}, MATRIX("wum", "worldUpMatrix"), XYZ_UNIT("cr", "constraintRotate", kRad),
+    REST_ENABLE, REST_ROTATE};
 
 #undef TARGET_PLACE
 #undef TARGET_ROTATION
 #undef CONSTRAINED_PLACE
 #undef CONSTRAINED_ROTATION
+#undef REST_ENABLE
+#undef REST_TRANSLATE
+#undef REST_ROTATE
 
 #undef MATRIX
 #undef MATRIX_OUT
