@@ -202,3 +202,166 @@ connectAttr "wrist.t" "h_aim_aimConstraint1.tg[1].tt";
 connectAttr "wrist.pm" "h_aim_aimConstraint1.tg[1].tpm";
 connectAttr "h_aim_aimConstraint1.w1" "h_aim_aimConstraint1.tg[1].tw";
 connectAttr "shoulder.wm" "h_aim_aimConstraint1.wum";
+// Constraint modes (issue 19 §3; README.md, "Constraint modes"): aimConstraint worldUpType scene
+// and none, an aim at a target on its up vector (in pose-extended-y90.json), interpType Average
+// with two weighted targets, and the rest position where a channel drives the weights to 0.
+// h_aim_scene (at (0, 0, -3) under root, stored in .ct) aims X at elbow (1) and wrist (2), its
+// up Y toward the scene's up axis (Y: the scene has no upAxisScriptNode).
+createNode joint -n "h_aim_scene" -p "root";
+	setAttr ".t" -type "double3" 0 0 -3;
+createNode aimConstraint -n "h_aim_scene_aimConstraint1" -p "h_aim_scene";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "elbowW0" -dv 1 -min 0 -at "double";
+	addAttr -dcb 0 -ci true -k true -sn "w1" -ln "wristW1" -dv 1 -min 0 -at "double";
+	setAttr -k on ".w1" 2;
+	setAttr -s 2 ".tg";
+	setAttr ".wut" 0;
+	setAttr ".ct" -type "double3" 0 0 -3;
+connectAttr "h_aim_scene_aimConstraint1.crx" "h_aim_scene.rx";
+connectAttr "h_aim_scene_aimConstraint1.cry" "h_aim_scene.ry";
+connectAttr "h_aim_scene_aimConstraint1.crz" "h_aim_scene.rz";
+connectAttr "h_aim_scene.pim" "h_aim_scene_aimConstraint1.cpim";
+connectAttr "h_aim_scene.ro" "h_aim_scene_aimConstraint1.cro";
+connectAttr "elbow.t" "h_aim_scene_aimConstraint1.tg[0].tt";
+connectAttr "elbow.pm" "h_aim_scene_aimConstraint1.tg[0].tpm";
+connectAttr "h_aim_scene_aimConstraint1.w0" "h_aim_scene_aimConstraint1.tg[0].tw";
+connectAttr "wrist.t" "h_aim_scene_aimConstraint1.tg[1].tt";
+connectAttr "wrist.pm" "h_aim_scene_aimConstraint1.tg[1].tpm";
+connectAttr "h_aim_scene_aimConstraint1.w1" "h_aim_scene_aimConstraint1.tg[1].tw";
+// h_aim_up (at (10, 0, 0) under root) aims X at the elbow with the scene up: in
+// pose-extended-y90.json the elbow is at world (10, 10, 0), straight above it, on its up vector.
+createNode joint -n "h_aim_up" -p "root";
+	setAttr ".t" -type "double3" 10 0 0;
+createNode aimConstraint -n "h_aim_up_aimConstraint1" -p "h_aim_up";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "elbowW0" -dv 1 -min 0 -at "double";
+	setAttr ".wut" 0;
+	setAttr ".ct" -type "double3" 10 0 0;
+connectAttr "h_aim_up_aimConstraint1.crx" "h_aim_up.rx";
+connectAttr "h_aim_up_aimConstraint1.cry" "h_aim_up.ry";
+connectAttr "h_aim_up_aimConstraint1.crz" "h_aim_up.rz";
+connectAttr "h_aim_up.pim" "h_aim_up_aimConstraint1.cpim";
+connectAttr "h_aim_up.ro" "h_aim_up_aimConstraint1.cro";
+connectAttr "elbow.t" "h_aim_up_aimConstraint1.tg[0].tt";
+connectAttr "elbow.pm" "h_aim_up_aimConstraint1.tg[0].tpm";
+connectAttr "h_aim_up_aimConstraint1.w0" "h_aim_up_aimConstraint1.tg[0].tw";
+// h_aim_none (at (0, -2, 0) under root) turns its Z (aimVector (0, 0, 1)) toward elbow and wrist
+// (1, 1) by the least rotation from root's space (worldUpType none).
+createNode joint -n "h_aim_none" -p "root";
+	setAttr ".t" -type "double3" 0 -2 0;
+createNode aimConstraint -n "h_aim_none_aimConstraint1" -p "h_aim_none";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "elbowW0" -dv 1 -min 0 -at "double";
+	addAttr -dcb 0 -ci true -k true -sn "w1" -ln "wristW1" -dv 1 -min 0 -at "double";
+	setAttr -s 2 ".tg";
+	setAttr ".a" -type "double3" 0 0 1;
+	setAttr ".wut" 4;
+	setAttr ".ct" -type "double3" 0 -2 0;
+connectAttr "h_aim_none_aimConstraint1.crx" "h_aim_none.rx";
+connectAttr "h_aim_none_aimConstraint1.cry" "h_aim_none.ry";
+connectAttr "h_aim_none_aimConstraint1.crz" "h_aim_none.rz";
+connectAttr "h_aim_none.pim" "h_aim_none_aimConstraint1.cpim";
+connectAttr "h_aim_none.ro" "h_aim_none_aimConstraint1.cro";
+connectAttr "elbow.t" "h_aim_none_aimConstraint1.tg[0].tt";
+connectAttr "elbow.pm" "h_aim_none_aimConstraint1.tg[0].tpm";
+connectAttr "h_aim_none_aimConstraint1.w0" "h_aim_none_aimConstraint1.tg[0].tw";
+connectAttr "wrist.t" "h_aim_none_aimConstraint1.tg[1].tt";
+connectAttr "wrist.pm" "h_aim_none_aimConstraint1.tg[1].tpm";
+connectAttr "h_aim_none_aimConstraint1.w1" "h_aim_none_aimConstraint1.tg[1].tw";
+// h_orient_avg (rotate order yxz) takes the Average (interpType unset: its default) of the
+// shoulder's (1) and the wrist's (3) world rotations.
+createNode joint -n "h_orient_avg" -p "root";
+	setAttr ".ro" 4;
+createNode orientConstraint -n "h_orient_avg_orientConstraint1" -p "h_orient_avg";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "shoulderW0" -dv 1 -min 0 -at "double";
+	addAttr -dcb 0 -ci true -k true -sn "w1" -ln "wristW1" -dv 1 -min 0 -at "double";
+	setAttr -k on ".w1" 3;
+	setAttr -s 2 ".tg";
+connectAttr "h_orient_avg_orientConstraint1.crx" "h_orient_avg.rx";
+connectAttr "h_orient_avg_orientConstraint1.cry" "h_orient_avg.ry";
+connectAttr "h_orient_avg_orientConstraint1.crz" "h_orient_avg.rz";
+connectAttr "h_orient_avg.pim" "h_orient_avg_orientConstraint1.cpim";
+connectAttr "h_orient_avg.ro" "h_orient_avg_orientConstraint1.cro";
+connectAttr "h_orient_avg.jo" "h_orient_avg_orientConstraint1.cjo";
+connectAttr "shoulder.r" "h_orient_avg_orientConstraint1.tg[0].tr";
+connectAttr "shoulder.ro" "h_orient_avg_orientConstraint1.tg[0].tro";
+connectAttr "shoulder.jo" "h_orient_avg_orientConstraint1.tg[0].tjo";
+connectAttr "shoulder.pm" "h_orient_avg_orientConstraint1.tg[0].tpm";
+connectAttr "h_orient_avg_orientConstraint1.w0" "h_orient_avg_orientConstraint1.tg[0].tw";
+connectAttr "wrist.r" "h_orient_avg_orientConstraint1.tg[1].tr";
+connectAttr "wrist.ro" "h_orient_avg_orientConstraint1.tg[1].tro";
+connectAttr "wrist.jo" "h_orient_avg_orientConstraint1.tg[1].tjo";
+connectAttr "wrist.pm" "h_orient_avg_orientConstraint1.tg[1].tpm";
+connectAttr "h_orient_avg_orientConstraint1.w1" "h_orient_avg_orientConstraint1.tg[1].tw";
+// h_parent_avg: a child of the shoulder (1) and the elbow (3) at stored offsets, its rotations
+// blended by Average (.int 1, written).
+createNode joint -n "h_parent_avg" -p "root";
+createNode parentConstraint -n "h_parent_avg_parentConstraint1" -p "h_parent_avg";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "shoulderW0" -dv 1 -min 0 -at "double";
+	addAttr -dcb 0 -ci true -k true -sn "w1" -ln "elbowW1" -dv 1 -min 0 -at "double";
+	setAttr -k on ".w1" 3;
+	setAttr -s 2 ".tg";
+	setAttr ".tg[0].tot" -type "double3" 0 2 0;
+	setAttr ".tg[0].tor" -type "double3" 0 0 45;
+	setAttr ".tg[1].tot" -type "double3" 1 0 0;
+	setAttr ".tg[1].tor" -type "double3" 30 0 0;
+	setAttr ".int" 1;
+connectAttr "h_parent_avg_parentConstraint1.ctx" "h_parent_avg.tx";
+connectAttr "h_parent_avg_parentConstraint1.cty" "h_parent_avg.ty";
+connectAttr "h_parent_avg_parentConstraint1.ctz" "h_parent_avg.tz";
+connectAttr "h_parent_avg_parentConstraint1.crx" "h_parent_avg.rx";
+connectAttr "h_parent_avg_parentConstraint1.cry" "h_parent_avg.ry";
+connectAttr "h_parent_avg_parentConstraint1.crz" "h_parent_avg.rz";
+connectAttr "h_parent_avg.pim" "h_parent_avg_parentConstraint1.cpim";
+connectAttr "h_parent_avg.ro" "h_parent_avg_parentConstraint1.cro";
+connectAttr "h_parent_avg.jo" "h_parent_avg_parentConstraint1.cjo";
+connectAttr "h_parent_avg.rp" "h_parent_avg_parentConstraint1.crp";
+connectAttr "h_parent_avg.rpt" "h_parent_avg_parentConstraint1.crt";
+connectAttr "shoulder.t" "h_parent_avg_parentConstraint1.tg[0].tt";
+connectAttr "shoulder.r" "h_parent_avg_parentConstraint1.tg[0].tr";
+connectAttr "shoulder.ro" "h_parent_avg_parentConstraint1.tg[0].tro";
+connectAttr "shoulder.jo" "h_parent_avg_parentConstraint1.tg[0].tjo";
+connectAttr "shoulder.pm" "h_parent_avg_parentConstraint1.tg[0].tpm";
+connectAttr "h_parent_avg_parentConstraint1.w0" "h_parent_avg_parentConstraint1.tg[0].tw";
+connectAttr "elbow.t" "h_parent_avg_parentConstraint1.tg[1].tt";
+connectAttr "elbow.r" "h_parent_avg_parentConstraint1.tg[1].tr";
+connectAttr "elbow.ro" "h_parent_avg_parentConstraint1.tg[1].tro";
+connectAttr "elbow.jo" "h_parent_avg_parentConstraint1.tg[1].tjo";
+connectAttr "elbow.pm" "h_parent_avg_parentConstraint1.tg[1].tpm";
+connectAttr "h_parent_avg_parentConstraint1.w1" "h_parent_avg_parentConstraint1.tg[1].tw";
+// h_rest: a parentConstraint (Shortest) on the shoulder and the elbow whose two weights are
+// wrist.sx - 1 (plusMinusAverage): 1 in pose-bent.json, 0 in the extended frames, where the rest
+// position holds (.erp on; rst, rsrr as the command writes them, values of h_rest's channels).
+createNode plusMinusAverage -n "rest_weight";
+	setAttr ".op" 2;
+	setAttr ".i1[1]" 1;
+connectAttr "wrist.sx" "rest_weight.i1[0]";
+createNode joint -n "h_rest" -p "root";
+createNode parentConstraint -n "h_rest_parentConstraint1" -p "h_rest";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "shoulderW0" -dv 1 -min 0 -at "double";
+	addAttr -dcb 0 -ci true -k true -sn "w1" -ln "elbowW1" -dv 1 -min 0 -at "double";
+	setAttr -s 2 ".tg";
+	setAttr ".int" 2;
+	setAttr ".erp" yes;
+	setAttr ".rst" -type "double3" 2 -3 1;
+	setAttr ".rsrr" -type "double3" 0 45 0;
+connectAttr "rest_weight.o1" "h_rest_parentConstraint1.w0";
+connectAttr "rest_weight.o1" "h_rest_parentConstraint1.w1";
+connectAttr "h_rest_parentConstraint1.ctx" "h_rest.tx";
+connectAttr "h_rest_parentConstraint1.cty" "h_rest.ty";
+connectAttr "h_rest_parentConstraint1.ctz" "h_rest.tz";
+connectAttr "h_rest_parentConstraint1.crx" "h_rest.rx";
+connectAttr "h_rest_parentConstraint1.cry" "h_rest.ry";
+connectAttr "h_rest_parentConstraint1.crz" "h_rest.rz";
+connectAttr "h_rest.pim" "h_rest_parentConstraint1.cpim";
+connectAttr "h_rest.ro" "h_rest_parentConstraint1.cro";
+connectAttr "h_rest.jo" "h_rest_parentConstraint1.cjo";
+connectAttr "shoulder.t" "h_rest_parentConstraint1.tg[0].tt";
+connectAttr "shoulder.r" "h_rest_parentConstraint1.tg[0].tr";
+connectAttr "shoulder.ro" "h_rest_parentConstraint1.tg[0].tro";
+connectAttr "shoulder.jo" "h_rest_parentConstraint1.tg[0].tjo";
+connectAttr "shoulder.pm" "h_rest_parentConstraint1.tg[0].tpm";
+connectAttr "h_rest_parentConstraint1.w0" "h_rest_parentConstraint1.tg[0].tw";
+connectAttr "elbow.t" "h_rest_parentConstraint1.tg[1].tt";
+connectAttr "elbow.r" "h_rest_parentConstraint1.tg[1].tr";
+connectAttr "elbow.ro" "h_rest_parentConstraint1.tg[1].tro";
+connectAttr "elbow.jo" "h_rest_parentConstraint1.tg[1].tjo";
+connectAttr "elbow.pm" "h_rest_parentConstraint1.tg[1].tpm";
+connectAttr "h_rest_parentConstraint1.w1" "h_rest_parentConstraint1.tg[1].tw";

@@ -85,6 +85,70 @@ for k in range(6):
 # multMatrix (wrist.wm * shoulder.wim) through decomposeMatrix: wrist relative to shoulder.
 want["h_rel"] = mul(W["wrist"], inv(W["shoulder"]))
 
+# --- Constraint modes (issue 19 §3; examples/world/README.md, "Constraint modes") -------------
+# Worked in the helpers' parent space (root's), where the aim rules are stated, then taken to
+# world space; rotations as axis and angle (Rodrigues), quaternions only where Average sums them.
+def dot(a, b): return sum(x * y for x, y in zip(a, b))
+def crossed(a, b): return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+def unit(v): return [x / length(v) for x in v]
+def turn(n, angle):  # the rotation by `angle` (radians) about unit n: row i is the image of e_i
+    rows = []
+    for i in range(3):
+        e = [1.0 if k == i else 0.0 for k in range(3)]
+        ne = crossed(n, e)
+        rows.append([e[k] * math.cos(angle) + ne[k] * math.sin(angle) + n[k] * n[i] * (1 - math.cos(angle))
+                     for k in range(3)] + [0])
+    return rows + [[0, 0, 0, 1]]
+def quat(r):  # the unit quaternion (x, y, z, w) of a rotation, from its angle and axis
+    angle = math.acos(max(-1.0, min(1.0, (r[0][0] + r[1][1] + r[2][2] - 1) / 2)))
+    # The column-vector matrix is r's transpose: its skew part gives the axis times 2 sin(angle).
+    v = [r[1][2] - r[2][1], r[2][0] - r[0][2], r[0][1] - r[1][0]]
+    n = unit(v) if length(v) > 1e-12 else [1.0, 0.0, 0.0]
+    return [x * math.sin(angle / 2) for x in n] + [math.cos(angle / 2)]
+def from_quat(q):
+    v, w = q[:3], q[3]
+    return turn(unit(v), 2 * math.atan2(length(v), w)) if length(v) > 1e-15 else T(0, 0, 0)  # no turn
+def average(rotations, weights):  # Average: sum of w_i q_i, each on q_0's side, normalized
+    qs = [quat(r) for r in rotations]
+    total = [0.0] * 4
+    for q, w in zip(qs, weights):
+        side = -1 if dot(q, qs[0]) < 0 else 1
+        total = [t + side * w * x for t, x in zip(total, q)]
+    return from_quat([x / length(total) for x in total])
+def in_root(v): return vector(v, transpose(rot(root)))  # a world direction in root's space
+def fallback(x):  # the first axis along which unit x has less than 0.6, made orthogonal to x
+    k = next(i for i in range(3) if abs(x[i]) < 0.6)
+    return [(1.0 if i == k else 0.0) - x[k] * x[i] for i in range(3)]
+def frame_of(x, y):  # rows x', y' (y made orthogonal; the fallback axis when y is along x), x' y'
+    x = unit(x)
+    v = [a - dot(y, x) * b for a, b in zip(y, x)]
+    v = unit(fallback(x) if dot(v, v) <= 1e-8 * dot(y, y) else v)
+    return [x + [0], v + [0], crossed(x, v) + [0], [0, 0, 0, 1]]
+def aim_scene(ct, targets, weights):  # aimVector X, upVector Y: the frame of d and the scene's Y
+    pivot = point(ct, root)
+    d = in_root([p - c for p, c in zip(mean([pos(W[t]) for t in targets], weights), pivot)])
+    return place(mul(frame_of(d, in_root([0, 1, 0])), rot(root)), pivot)
+want["h_aim_scene"] = aim_scene([0, 0, -3], ["elbow", "wrist"], [1, 2])
+# In pose-extended-y90.json the elbow is straight above h_aim_up: d and the up are parallel.
+want["h_aim_up"] = aim_scene([10, 0, 0], ["elbow"], [1])
+# worldUpType none: the rotation about a x d by the angle between them (a = (0, 0, 1)).
+pivot = point([0, -2, 0], root)
+d = unit(in_root([p - c for p, c in zip(mean([pos(W["elbow"]), pos(W["wrist"])], [1, 1]), pivot)]))
+a = [0.0, 0.0, 1.0]
+want["h_aim_none"] = place(mul(turn(unit(crossed(a, d)), math.acos(dot(a, d))), rot(root)), pivot)
+want["h_orient_avg"] = place(average([rot(W["shoulder"]), rot(W["wrist"])], [1, 3]), pos(root))
+P = mean([point([0, 2, 0], W["shoulder"]), point([1, 0, 0], W["elbow"])], [1, 3])
+want["h_parent_avg"] = place(average([mul(E(0, 0, 45), rot(W["shoulder"])), mul(E(30, 0, 0), rot(W["elbow"]))],
+                                     [1, 3]), P)
+# h_rest: both weights are wrist.sx - 1 (the wrist's world scale: its parents' are 1).
+s = length(row(W["wrist"], 0)) - 1
+if s == 0:  # the rest position: h_rest's channels t (2, -3, 1), r (0, 45, 0) under root
+    want["h_rest"] = mul(mul(Ry(45), T(2, -3, 1)), root)
+else:
+    want["h_rest"] = place(geodesic(rot(W["shoulder"]), rot(W["elbow"]), 0.5),
+                           mean([pos(W["shoulder"]), pos(W["elbow"])], [s, s]))
+# --- end of the constraint modes ---------------------------------------------------------------
+
 bad = 0
 for name, m in want.items():
     flat = [x for r in m for x in r]
