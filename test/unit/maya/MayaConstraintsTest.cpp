@@ -135,4 +135,88 @@ TEST(MayaConstraints, AimXAtATargetAlongZ) {
   EXPECT_NEAR(r.at("h.rotateZ"), 0, 1e-4);
 }
 
+// The modes whose formulas are rigc's stated readings (docs/maya-nodes.md, "Constraints").
+
+/// An aimConstraint `ac` on h (no parent: cpim = I, rotate order xyz) with `settings`, its one
+/// target a (at the top) at `target`.
+Rig aimAt(const std::string &settings, float x, float y, float z) {
+  return Rig(constraint("aimConstraint", "ac", {"w0"}) + settings + "createNode transform -n \"a\";\n" +
+                 target("ac", 0, "a", "w0", {{"t", "tt"}}) + "connectAttr \"ac.cr\" \"h.r\";\n",
+             {{"a.translateX", x}, {"a.translateY", y}, {"a.translateZ", z}});
+}
+
+TEST(MayaConstraints, AimSceneUpIsTheWorldYAxis) {
+  // worldUpType scene in a scene without an upAxisScriptNode: up (0, 1, 0). Aim X at +Z: B has
+  // rows (0, 0, 1), (0, 1, 0), (-1, 0, 0), which is Ry(-90).
+  Rig r = aimAt("  setAttr \".wut\" 0;\n", 0, 0, 5);
+  ASSERT_TRUE(r.ok) << r.err.str();
+  EXPECT_NEAR(r.at("h.rotateX"), 0, 1e-4);
+  EXPECT_NEAR(r.at("h.rotateY"), -90, 1e-3);
+  EXPECT_NEAR(r.at("h.rotateZ"), 0, 1e-4);
+}
+
+TEST(MayaConstraints, AimNoneIsTheGreatCircleRotation) {
+  // worldUpType none, aim X at +Y: the least rotation X -> Y is Rz(90). worldUpType vector with
+  // wu (0, 0, 1) would twist Y toward Z instead: B rows (0, 1, 0), (0, 0, 1), (1, 0, 0).
+  Rig r = aimAt("  setAttr \".wut\" 4;\n", 0, 5, 0);
+  ASSERT_TRUE(r.ok) << r.err.str();
+  EXPECT_NEAR(r.at("h.rotateX"), 0, 1e-4);
+  EXPECT_NEAR(r.at("h.rotateY"), 0, 1e-4);
+  EXPECT_NEAR(r.at("h.rotateZ"), 90, 1e-3);
+}
+
+TEST(MayaConstraints, AimAtATargetOnTheUpVectorIsFinite) {
+  // Target on +Y, the up (0, 1, 0) along it: the second row is the first axis along which d' =
+  // (0, 1, 0) has less than 0.6, X. B rows (0, 1, 0), (1, 0, 0), (0, 0, -1) = Rx(180) Rz(90):
+  // xyz ry = asin(-B02) = 0, rx = atan2(B12, B22) = +-180, rz = atan2(B01, B00) = 90.
+  Rig r = aimAt("  setAttr \".wut\" 3;\n", 0, 5, 0);
+  ASSERT_TRUE(r.ok) << r.err.str();
+  EXPECT_NEAR(std::fabs(r.at("h.rotateX")), 180, 1e-3);
+  EXPECT_NEAR(r.at("h.rotateY"), 0, 1e-4);
+  EXPECT_NEAR(r.at("h.rotateZ"), 90, 1e-3);
+  // The target at the pivot: d is the aimVector (1, 0, 0) itself, up (0, 1, 0): B = I.
+  Rig pivot = aimAt("  setAttr \".wut\" 3;\n", 0, 0, 0);
+  ASSERT_TRUE(pivot.ok) << pivot.err.str();
+  for (const char *c : {"h.rotateX", "h.rotateY", "h.rotateZ"})
+    EXPECT_NEAR(pivot.at(c), 0, 1e-4) << c;
+}
+
+TEST(MayaConstraints, OrientAverageIsTheNormalizedQuaternionSum) {
+  // interpType Average (unset: the default), Rz(0) weight 1 and Rz(120) weight 2: (0, 0, 0, 1) +
+  // 2 (0, 0, sin 60, cos 60) has angle 2 atan(2 sin 60 / (1 + 2 cos 60)) = 2 atan(0.8660254) =
+  // 81.786789 degrees (the slerp by 2/3 gives 80).
+  Rig r(constraint("orientConstraint", "oc", {"w0", "w1"}) + "  setAttr \".w1\" 2;\n" +
+            "createNode transform -n \"a\";\ncreateNode transform -n \"b\";\n" +
+            target("oc", 0, "a", "w0", {{"r", "tr"}}) + target("oc", 1, "b", "w1", {{"r", "tr"}}) +
+            "connectAttr \"oc.crz\" \"h.rz\";\n",
+        {{"a.rotateX", 0.0f}, {"a.rotateY", 0.0f}, {"a.rotateZ", 0.0f},
+         {"b.rotateX", 0.0f}, {"b.rotateY", 0.0f}, {"b.rotateZ", 120.0f}});
+  ASSERT_TRUE(r.ok) << r.err.str();
+  EXPECT_NEAR(r.at("h.rotateZ"), 81.786789, 1e-3);
+}
+
+TEST(MayaConstraints, TheRestPositionHoldsWhereTheWeightsSumToZero) {
+  // A pointConstraint with .erp on and rst (1, 2, 3), its one target at (4, 0, 0) weighted by
+  // d.tx: 0.25 follows the target (a weighted mean of one point), 0 holds the rest.
+  const std::string scene = constraint("pointConstraint", "pc", {"w0"}) +
+                            "  setAttr \".erp\" yes;\n  setAttr \".rst\" -type \"double3\" 1 2 3;\n" +
+                            "createNode transform -n \"a\";\n" + target("pc", 0, "a", "w0", {{"t", "tt"}}) +
+                            "connectAttr \"d.tx\" \"pc.w0\";\nconnectAttr \"pc.ct\" \"h.t\";\n";
+  for (float w : {0.25f, 0.0f}) {
+    Rig r(scene, {{"a.translateX", 4.0f}, {"a.translateY", 0.0f}, {"a.translateZ", 0.0f}, {"d.translateX", w}});
+    ASSERT_TRUE(r.ok) << r.err.str();
+    EXPECT_NEAR(r.at("h.translateX"), w == 0 ? 1 : 4, 1e-5) << w;
+    EXPECT_NEAR(r.at("h.translateY"), w == 0 ? 2 : 0, 1e-5) << w;
+    EXPECT_NEAR(r.at("h.translateZ"), w == 0 ? 3 : 0, 1e-5) << w;
+  }
+  // A scaleConstraint whose constant weight is 0: its restScale, unset, is (1, 1, 1).
+  Rig s(constraint("scaleConstraint", "sc", {"w0"}) + "  setAttr \".erp\" yes;\n  setAttr \".w0\" 0;\n" +
+            "createNode transform -n \"a\";\n" + target("sc", 0, "a", "w0", {{"s", "ts"}}) +
+            "connectAttr \"sc.cs\" \"h.s\";\n",
+        {});
+  ASSERT_TRUE(s.ok) << s.err.str();
+  for (const char *c : {"h.scaleX", "h.scaleY", "h.scaleZ"})
+    EXPECT_NEAR(s.at(c), 1, 1e-6) << c;
+}
+
 } // namespace
