@@ -588,18 +588,30 @@ Vector3Exprs chosen(MatrixAlgebra &A, const ExprPtr &degenerate, const Vector3Ex
   return r;
 }
 
+/// Three values of a stage, each bound in the function being built.
+Vector3Exprs vectorOf(MayaNodeInputs &in, std::vector<ExprPtr> v) {
+  return {in.bind(std::move(v[0])), in.bind(std::move(v[1])), in.bind(std::move(v[2]))};
+}
+
 /// The orthonormal frame of rows x', y', x' x y' with x' = x / |x| and y'
 /// = y made orthogonal to x', normalized. Where y is (within 1e-4) along x
-/// or zero, y' is fallbackPerpendicular(x') instead.
-MatrixExprs aimFrame(MatrixAlgebra &A, const Vector3Exprs &x, const Vector3Exprs &y) {
-  Vector3Exprs a = normalized(A, x);
-  ExprPtr along = A.atom(A.dot3(y.data(), a.data()));
-  Vector3Exprs v;
-  for (int k = 0; k < 3; ++k)
-    v[k] = A.atom(A.sub(clone(*y[k]), A.mul(clone(*along), clone(*a[k]))));
-  ExprPtr parallel = A.atom(binary(ast::BinaryOp::Le, A.dot3(v.data(), v.data()),
-                                   A.mul(A.number(kParallelSquared), A.dot3(y.data(), y.data()))));
-  Vector3Exprs b = normalized(A, chosen(A, parallel, fallbackPerpendicular(A, a), v)), c = cross(A, a, b);
+/// or zero, y' is fallbackPerpendicular(x') instead. x' and y' before its
+/// normalization are stages `name.x`, `name.y` (the bytecode is a tree: a
+/// choice between vectors, normalized, would unfold each use).
+MatrixExprs aimFrame(MayaNodeInputs &in, MatrixAlgebra &A, const std::string &name,
+                     const std::function<Vector3Exprs()> &x, const std::function<Vector3Exprs()> &y) {
+  auto unitX = [&] { return vectorOf(in, in.staged(name + ".x", [&] { return toVector(normalized(A, x())); })); };
+  Vector3Exprs second = vectorOf(in, in.staged(name + ".y", [&] {
+    Vector3Exprs a = unitX(), up = y();
+    ExprPtr along = A.atom(A.dot3(up.data(), a.data()));
+    Vector3Exprs v;
+    for (int k = 0; k < 3; ++k)
+      v[k] = A.atom(A.sub(clone(*up[k]), A.mul(clone(*along), clone(*a[k]))));
+    ExprPtr parallel = A.atom(binary(ast::BinaryOp::Le, A.dot3(v.data(), v.data()),
+                                     A.mul(A.number(kParallelSquared), A.dot3(up.data(), up.data()))));
+    return toVector(chosen(A, parallel, fallbackPerpendicular(A, a), v));
+  }));
+  Vector3Exprs a = unitX(), b = normalized(A, second), c = cross(A, a, b);
   MatrixExprs m = A.identity();
   for (int k = 0; k < 3; ++k) {
     m[k] = std::move(a[k]);
@@ -609,18 +621,36 @@ MatrixExprs aimFrame(MatrixAlgebra &A, const Vector3Exprs &x, const Vector3Exprs
   return m;
 }
 
-/// worldUpType none: the least rotation taking unit a to unit d (the
-/// great-circle one, no twist about it): q = (a x h, a . h) with h the unit
-/// bisector of a and d; where d is (within 1e-4) opposite a, h is
-/// fallbackPerpendicular(a), a half turn about a x h.
-MatrixExprs greatCircle(MatrixAlgebra &A, const Vector3Exprs &a, const Vector3Exprs &d) {
-  Vector3Exprs m;
-  for (int k = 0; k < 3; ++k)
-    m[k] = A.atom(A.add(clone(*a[k]), clone(*d[k])));
-  ExprPtr opposite = A.atom(binary(ast::BinaryOp::Lt, A.dot3(m.data(), m.data()), A.number(kShortSquared)));
-  Vector3Exprs h = normalized(A, chosen(A, opposite, fallbackPerpendicular(A, a), m));
-  Vector3Exprs axis = cross(A, a, h);
-  std::array<ExprPtr, 4> q{std::move(axis[0]), std::move(axis[1]), std::move(axis[2]), A.atom(A.dot3(a.data(), h.data()))};
+/// worldUpType none: the least rotation taking a' = a / |a| to d' = d / |d|
+/// (the great-circle one, no twist about it): q = (a' x h, a' . h) with h
+/// the unit bisector of a' and d'; where d' is (within 1e-4) opposite a', h
+/// is fallbackPerpendicular(a'), a half turn about a' x h. a', d' and the
+/// bisector before its normalization are stages `none.ad`, `none.h`.
+MatrixExprs greatCircle(MayaNodeInputs &in, MatrixAlgebra &A, const std::function<Vector3Exprs()> &a,
+                        const std::function<Vector3Exprs()> &d) {
+  auto units = [&] {
+    std::vector<ExprPtr> v = in.staged("none.ad", [&] {
+      std::vector<ExprPtr> r = toVector(normalized(A, a()));
+      for (ExprPtr &e : normalized(A, d()))
+        r.push_back(std::move(e));
+      return r;
+    });
+    for (ExprPtr &e : v)
+      e = in.bind(std::move(e));
+    return v;
+  };
+  Vector3Exprs bisector = vectorOf(in, in.staged("none.h", [&] {
+    std::vector<ExprPtr> v = units();
+    Vector3Exprs ua{clone(*v[0]), clone(*v[1]), clone(*v[2])}, m;
+    for (int k = 0; k < 3; ++k)
+      m[k] = A.atom(A.add(clone(*v[k]), clone(*v[3 + k])));
+    ExprPtr opposite = A.atom(binary(ast::BinaryOp::Lt, A.dot3(m.data(), m.data()), A.number(kShortSquared)));
+    return toVector(chosen(A, opposite, fallbackPerpendicular(A, ua), m));
+  }));
+  std::vector<ExprPtr> v = units();
+  Vector3Exprs ua{std::move(v[0]), std::move(v[1]), std::move(v[2])};
+  Vector3Exprs h = normalized(A, bisector), axis = cross(A, ua, h);
+  std::array<ExprPtr, 4> q{std::move(axis[0]), std::move(axis[1]), std::move(axis[2]), A.atom(A.dot3(ua.data(), h.data()))};
   return A.quaternionRotation(q);
 }
 
@@ -710,15 +740,16 @@ ExprPtr aimConstraint(MayaNodeInputs &in, std::string_view output, std::string &
   };
   auto aimed = [&] {
     return matrixOf(in, in.staged("frame", [&] {
-      std::vector<ExprPtr> v = directions();
-      Vector3Exprs d, w;
-      for (int k = 0; k < 3; ++k)
-        d[k] = in.bind(std::move(v[k]));
+      auto part = [&](int first) {
+        return [&directions, first, &in] {
+          std::vector<ExprPtr> v = directions();
+          return Vector3Exprs{in.bind(std::move(v[first])), in.bind(std::move(v[first + 1])),
+                              in.bind(std::move(v[first + 2]))};
+        };
+      };
       if (up == 4)
-        return toVector(greatCircle(A, normalized(A, readVector(in, "aimVector")), normalized(A, d)));
-      for (int k = 0; k < 3; ++k)
-        w[k] = in.bind(std::move(v[3 + k]));
-      return toVector(aimFrame(A, d, w));
+        return toVector(greatCircle(in, A, [&] { return readVector(in, "aimVector"); }, part(0)));
+      return toVector(aimFrame(in, A, "aim", part(0), part(3)));
     }));
   };
   return restOr(in, t, "restRotate", output, [&] {
@@ -728,7 +759,9 @@ ExprPtr aimConstraint(MayaNodeInputs &in, std::string_view output, std::string &
       eulerOf(in, A, "offset", "", offset, unused);
       if (up == 4)
         return A.multiply(offset, aimed());
-      MatrixExprs aim = A.multiply(A.transpose(aimFrame(A, readVector(in, "aimVector"), readVector(in, "upVector"))), aimed());
+      MatrixExprs local = aimFrame(in, A, "local", [&] { return readVector(in, "aimVector"); },
+                                   [&] { return readVector(in, "upVector"); });
+      MatrixExprs aim = A.multiply(A.transpose(local), aimed());
       return A.multiply(offset, aim);
     }, refusal, false);
   });

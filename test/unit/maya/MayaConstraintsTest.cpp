@@ -35,6 +35,18 @@ std::string constraint(const std::string &type, const std::string &c, std::initi
   return s;
 }
 
+/// Constraint `c` of type `type` on two targets a (weight 1) and b (weight `bWeight`), each
+/// target's channel `from` into its `.tg[i].<to>`, the output `out` driving `h.<channel>`.
+Rig twoTargets(const std::string &type, const std::string &c, const std::string &bWeight, const char *from,
+               const char *to, const std::string &out, const std::string &channel,
+               const std::map<std::string, float> &inputs) {
+  return Rig(constraint(type, c, {"w0", "w1"}) + "  setAttr \".w1\" " + bWeight + ";\n" +
+                 "createNode transform -n \"a\";\ncreateNode transform -n \"b\";\n" +
+                 target(c, 0, "a", "w0", {{from, to}}) + target(c, 1, "b", "w1", {{from, to}}) + "connectAttr \"" +
+                 c + "." + out + "\" \"h." + channel + "\";\n",
+             inputs);
+}
+
 TEST(MayaConstraints, TheConstraintTypesAreRowsOfTheTable) {
   for (const char *type : {"pointConstraint", "orientConstraint", "parentConstraint", "scaleConstraint", "aimConstraint"})
     EXPECT_NE(findMayaNodeType(type), nullptr) << type;
@@ -112,11 +124,7 @@ TEST(MayaConstraints, ParentOffsetIsInTheTargetsSpace) {
 
 TEST(MayaConstraints, ScaleIsAWeightedGeometricMean) {
   // Weights 1 and 3, scales 1 and 16 on X: 16^(3/4) = 8 (the arithmetic mean would be 12.25).
-  Rig r(constraint("scaleConstraint", "sc", {"w0", "w1"}) + "  setAttr \".w1\" 3;\n" +
-        "createNode transform -n \"a\";\ncreateNode transform -n \"b\";\n" +
-            target("sc", 0, "a", "w0", {{"sx", "tsx"}}) + target("sc", 1, "b", "w1", {{"sx", "tsx"}}) +
-            "connectAttr \"sc.csx\" \"h.sx\";\n",
-        {{"a.scaleX", 1.0f}, {"b.scaleX", 16.0f}});
+  Rig r = twoTargets("scaleConstraint", "sc", "3", "sx", "tsx", "csx", "sx", {{"a.scaleX", 1.0f}, {"b.scaleX", 16.0f}});
   ASSERT_TRUE(r.ok) << r.err.str();
   EXPECT_NEAR(r.at("h.scaleX"), 8, 1e-4);
 }
@@ -185,12 +193,7 @@ TEST(MayaConstraints, OrientAverageIsTheNormalizedQuaternionSum) {
   // interpType Average (unset: the default), Rz(0) weight 1 and Rz(120) weight 2: (0, 0, 0, 1) +
   // 2 (0, 0, sin 60, cos 60) has angle 2 atan(2 sin 60 / (1 + 2 cos 60)) = 2 atan(0.8660254) =
   // 81.786789 degrees (the slerp by 2/3 gives 80).
-  Rig r(constraint("orientConstraint", "oc", {"w0", "w1"}) + "  setAttr \".w1\" 2;\n" +
-            "createNode transform -n \"a\";\ncreateNode transform -n \"b\";\n" +
-            target("oc", 0, "a", "w0", {{"r", "tr"}}) + target("oc", 1, "b", "w1", {{"r", "tr"}}) +
-            "connectAttr \"oc.crz\" \"h.rz\";\n",
-        {{"a.rotateX", 0.0f}, {"a.rotateY", 0.0f}, {"a.rotateZ", 0.0f},
-         {"b.rotateX", 0.0f}, {"b.rotateY", 0.0f}, {"b.rotateZ", 120.0f}});
+  Rig r = twoTargets("orientConstraint", "oc", "2", "rz", "trz", "crz", "rz", {{"a.rotateZ", 0.0f}, {"b.rotateZ", 120.0f}});
   ASSERT_TRUE(r.ok) << r.err.str();
   EXPECT_NEAR(r.at("h.rotateZ"), 81.786789, 1e-3);
 }
