@@ -546,16 +546,17 @@ ExprPtr scaleConstraint(MayaNodeInputs &in, std::string_view output, std::string
   return restOr(in, t, "restScale", output, [&] { return blendedScale(in, A, t, output); });
 }
 
-
+// aimConstraint's frames, its worldUpType none and its scene up axis.
 namespace {
 
-/// Below these a direction is taken as none (docs/maya-nodes.md, "Degenerate
-/// aims"): a target closer to the pivot than 1e-4 (|d|^2 < 1e-8), and a
+/// Below these a direction is taken as none (docs/maya-nodes.md, "Constraint
+/// modes", degenerate aims): a target closer to the pivot than 1e-4 (|d|^2 < 1e-8), and a
 /// second vector whose part orthogonal to the first is within 1e-4 of its
 /// length, well above float32's noise in a difference of parallel vectors.
 constexpr double kShortSquared = 1e-8;
 constexpr double kParallelSquared = 1e-8;
 
+/// |x|, an atom.
 ExprPtr absOf(MatrixAlgebra &A, const ExprPtr &x) {
   std::vector<ExprPtr> arg;
   arg.push_back(clone(*x));
