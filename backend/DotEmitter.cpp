@@ -67,7 +67,7 @@ DrawnFunction drawnFunction(const ir::Function &f) {
         d.edges.push_back({v.user, it->second});
       if (!first)
         continue;
-      const std::vector<ir::ValueId> &operands = f.body[v.value].operands;
+      const ir::Operands &operands = f.body[v.value].operands;
       for (size_t k = operands.size(); k-- > 0;) // reversed: the first operand is visited first
         pending.push_back({operands[k], it->second});
     }

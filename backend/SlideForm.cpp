@@ -95,7 +95,7 @@ bool unfoldOutputTree(const ir::Function &f, unsigned outputIndex, std::vector<T
     pending.pop_back();
     int index = static_cast<int>(nodes.size());
     nodes.push_back(node);
-    const std::vector<ir::ValueId> &operands = f.body[node.value].operands;
+    const ir::Operands &operands = f.body[node.value].operands;
     // Reverse, so the first operand is popped (and printed) first.
     for (size_t k = operands.size(); k-- > 0;)
       pending.push_back({operands[k], index});

@@ -74,7 +74,7 @@ ValueId FunctionBuilder::input(uint32_t index, SourceLoc loc) {
   return static_cast<ValueId>(f_.body.size() - 1);
 }
 
-ValueId FunctionBuilder::op(Op op, std::vector<ValueId> operands, SourceLoc loc) {
+ValueId FunctionBuilder::op(Op op, Operands operands, SourceLoc loc) {
   Instr in;
   in.op = op;
   in.operands = std::move(operands);

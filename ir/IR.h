@@ -14,6 +14,7 @@
 //===----------------------------------------------------------------------===//
 #pragma once
 
+#include "ir/Operands.h"
 #include "support/Diagnostics.h"
 
 #include "rigc/Operations.h"
@@ -82,7 +83,7 @@ struct Instr {
   uint32_t index = 0;      ///< Input: the input index (.I[index]); a table op
                            ///< (curve): its table, Function::tables[index]
   SourceLoc loc;           ///< where the frontend built it from, if known
-  std::vector<ValueId> operands;
+  Operands operands;       ///< inline up to four (ir/Operands.h)
 };
 
 struct InputDecl {
@@ -122,7 +123,7 @@ public:
   explicit FunctionBuilder(Function &f) : f_(f) {}
   ValueId constant(float v, SourceLoc loc = {});
   ValueId input(uint32_t index, SourceLoc loc = {});
-  ValueId op(Op op, std::vector<ValueId> operands, SourceLoc loc = {});
+  ValueId op(Op op, Operands operands, SourceLoc loc = {});
   /// A table operation on `x` with a new table of the function (curve: the
   /// float table of rigc/Curve.h, e.g. from ir::resolveCurve). The table is
   /// not checked here; the verifier checks it.

@@ -676,7 +676,7 @@ private:
 
   /// Reads `[value {',' value}]`; an operand list never swallows the name of
   /// the next instruction (`%v` followed by '=').
-  bool parseOperands(std::vector<ValueId> &operands) {
+  bool parseOperands(ir::Operands &operands) {
     auto startsInstruction = [&] { return peek().kind == Tok::Value && peek(1).kind == Tok::Equal; };
     if (peek().kind != Tok::Value || startsInstruction())
       return true;

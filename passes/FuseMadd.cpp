@@ -36,7 +36,7 @@ public:
       const bool lhsMul = rw.at(lhs).op == Op::Mul, rhsMul = rw.at(rhs).op == Op::Mul;
       if (!lhsMul && !rhsMul)
         return ir::kNoValue;
-      const std::vector<ValueId> product = rw.at(lhsMul ? lhs : rhs).operands;
+      const ir::Operands product = rw.at(lhsMul ? lhs : rhs).operands;
       ValueId other = lhsMul ? rhs : lhs;
       Op fused = in.op == Op::Add ? Op::MAdd : (lhsMul ? Op::MSub : Op::NMSub);
       ++(fused == Op::MAdd ? madds : fused == Op::MSub ? msubs : nmsubs);

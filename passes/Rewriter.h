@@ -83,7 +83,7 @@ public:
     builder_.constant(v, loc);
     return lastId();
   }
-  ir::ValueId op(ir::Op op, std::vector<ir::ValueId> operands, SourceLoc loc = {}) {
+  ir::ValueId op(ir::Op op, ir::Operands operands, SourceLoc loc = {}) {
     reserveBody();
     builder_.op(op, std::move(operands), loc);
     return lastId();
