@@ -134,6 +134,18 @@ bool isIdentStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) |
 bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
+/// strtod of a token's spelling, which is not NUL-terminated: copied to a
+/// buffer on the stack (a number token is short; a longer one to the heap).
+double parseDouble(std::string_view spelling) {
+  char buffer[64];
+  if (spelling.size() < sizeof buffer) {
+    spelling.copy(buffer, spelling.size());
+    buffer[spelling.size()] = '\0';
+    return std::strtod(buffer, nullptr);
+  }
+  return std::strtod(std::string(spelling).c_str(), nullptr);
+}
+
 } // namespace
 
 class Lexer::Scanner {
@@ -210,7 +222,7 @@ private:
   Token make(TokenKind kind, size_t begin) const {
     Token t;
     t.kind = kind;
-    t.text = std::string(text_.substr(begin, pos_ - begin));
+    t.text = text_.substr(begin, pos_ - begin);
     t.loc = locAt(begin);
     t.length = rawLength(begin, pos_);
     return t;
@@ -298,7 +310,7 @@ private:
       return false;
     }
     t = make(TokenKind::Number, begin);
-    t.number = std::strtod(t.text.c_str(), nullptr);
+    t.number = parseDouble(t.text);
     t.isInt = isInt;
     checkFloat32Range(t, begin);
     return true;
@@ -311,11 +323,11 @@ private:
   /// parser goes on without a second error.
   void checkFloat32Range(Token &t, size_t begin) {
     if (!fitsFloat32(t.number)) {
-      error(begin, pos_, "number '" + t.text + "' is out of range: the largest float32 is "
+      error(begin, pos_, "number '" + std::string(t.text) + "' is out of range: the largest float32 is "
                          "3.4028235e38");
       t.number = 0;
     } else if (t.number != 0 && static_cast<float>(t.number) == 0.0f) {
-      diag_.warning(Warning::FloatUnderflow, locAt(begin), "number '" + t.text + "' is below the smallest float32 "
+      diag_.warning(Warning::FloatUnderflow, locAt(begin), "number '" + std::string(t.text) + "' is below the smallest float32 "
                                   "(1.4e-45) and reads as 0", rawLength(begin, pos_));
     }
   }
@@ -330,9 +342,10 @@ private:
         ++pos_;
     };
     skipBlanks();
-    std::string what = isInput ? ".I" : ".O";
+    const std::string_view what = isInput ? ".I" : ".O";
     if (peek() != '[') {
-      error(begin, pos_, "expected '[' after '" + what + "' (write " + what + "[n])");
+      error(begin, pos_,
+            "expected '[' after '" + std::string(what) + "' (write " + std::string(what) + "[n])");
       return false;
     }
     ++pos_;
@@ -341,23 +354,26 @@ private:
     while (isDigit(peek()))
       ++pos_;
     if (digitsBegin == pos_) {
-      error(begin, pos_, "expected an index in '" + what + "[...]'");
+      error(begin, pos_, "expected an index in '" + std::string(what) + "[...]'");
       return false;
     }
-    std::string digits(text_.substr(digitsBegin, pos_ - digitsBegin));
+    const std::string_view digits = text_.substr(digitsBegin, pos_ - digitsBegin);
     skipBlanks();
     if (peek() != ']') {
-      error(begin, pos_, "expected ']' to close '" + what + "['");
+      error(begin, pos_, "expected ']' to close '" + std::string(what) + "['");
       return false;
     }
     ++pos_;
-    if (digits.size() > 6 || std::stoul(digits) > kMaxPlugIndex) {
-      error(begin, pos_, "index " + digits + " in '" + what + "[...]' is larger than " +
-                             std::to_string(kMaxPlugIndex));
+    unsigned index = 0; // at most 6 digits are read: no overflow
+    for (size_t i = 0; i < digits.size() && i < 7; ++i)
+      index = index * 10 + static_cast<unsigned>(digits[i] - '0');
+    if (digits.size() > 6 || index > kMaxPlugIndex) {
+      error(begin, pos_, "index " + std::string(digits) + " in '" + std::string(what) +
+                             "[...]' is larger than " + std::to_string(kMaxPlugIndex));
       return false;
     }
     t = make(isInput ? TokenKind::InputRef : TokenKind::OutputRef, begin);
-    t.index = static_cast<unsigned>(std::stoul(digits));
+    t.index = index;
     return true;
   }
 

@@ -53,9 +53,12 @@ enum class TokenKind {
 /// A short human name for diagnostics: "'+'", "number", "end of input".
 std::string describe(TokenKind kind);
 
+/// A token's text is a view into the decoded text it was read from (the
+/// TextSource's), so tokens are copied without allocating; that text
+/// outlives every token the parser holds.
 struct Token {
   TokenKind kind = TokenKind::EndOfFile;
-  std::string text;      ///< the decoded spelling
+  std::string_view text; ///< the decoded spelling
   SourceLoc loc;         ///< first character, in the registered buffer
   unsigned length = 1;   ///< columns the token covers in that buffer (for '~')
   double number = 0;     ///< Number

@@ -116,8 +116,8 @@ const Unsupported *melCommand(std::string_view name) {
 }
 
 /// "MEL command 'setAttr' is not supported: assign the plug directly ...".
-std::string melCommandMessage(const std::string &name) {
-  std::string message = "MEL command '" + name + "' is not supported";
+std::string melCommandMessage(std::string_view name) {
+  std::string message = "MEL command '" + std::string(name) + "' is not supported";
   if (const Unsupported *c = melCommand(name))
     return message + ": " + c->why;
   return message + ": the runtime only evaluates assignments to plugs and locals";
@@ -262,7 +262,7 @@ private:
   static std::string found(const Token &t) {
     if (t.kind == TokenKind::EndOfFile)
       return "end of input";
-    return "'" + t.text + "'";
+    return "'" + std::string(t.text) + "'";
   }
 
   /// Guards recursion; false (after one diagnostic) past kMaxNestingDepth.
@@ -363,11 +363,11 @@ private:
       return parseAssignment(out);
     case TokenKind::PlusPlus:
     case TokenKind::MinusMinus:
-      error(t, "prefix '" + t.text + "' is not supported; write '$x = $x " +
+      error(t, "prefix '" + std::string(t.text) + "' is not supported; write '$x = $x " +
                    (t.kind == TokenKind::PlusPlus ? "+" : "-") + " 1;'");
       return false;
     case TokenKind::InputRef:
-      error(t, "cannot assign to input '" + t.text + "': inputs are read-only");
+      error(t, "cannot assign to input '" + std::string(t.text) + "': inputs are read-only");
       return false;
     case TokenKind::Identifier:
       return rejectCommandStatement();
@@ -387,7 +387,7 @@ private:
     switch (t.kind) {
     case TokenKind::KwCase:
     case TokenKind::KwDefault:
-      message = "'" + t.text + "' outside a switch";
+      message = "'" + std::string(t.text) + "' outside a switch";
       break;
     case TokenKind::KwProc:
       message = "procedures ('proc') are not supported: an expression is a list of statements";
@@ -400,11 +400,11 @@ private:
       message = "string variables are not supported: the runtime computes numbers only";
       break;
     case TokenKind::KwMatrix:
-      message = t.text + " variables are not supported: the runtime computes scalars and vectors "
+      message = std::string(t.text) + " variables are not supported: the runtime computes scalars and vectors "
                          "only";
       break;
     case TokenKind::KwReturn:
-      message = "'" + t.text + "' is not supported in an expression";
+      message = "'" + std::string(t.text) + "' is not supported in an expression";
       break;
     case TokenKind::KwBreak:
       message = loopDepth_ > 0
@@ -422,7 +422,7 @@ private:
       break;
     case TokenKind::KwTime:
     case TokenKind::KwFrame:
-      message = "cannot assign to '" + t.text + "': the scene time is an input";
+      message = "cannot assign to '" + std::string(t.text) + "': the scene time is an input";
       break;
     case TokenKind::String:
     case TokenKind::Backtick:
@@ -442,14 +442,14 @@ private:
     if (tok(1).kind == TokenKind::LParen && !isMelCommand(t.text)) {
       ir::Op op;
       if (ir::lookupBuiltin(t.text, op) || findVectorBuiltin(t.text))
-        error(t, "the result of '" + t.text + "(...)' is not used; assign it to an output or a "
+        error(t, "the result of '" + std::string(t.text) + "(...)' is not used; assign it to an output or a "
                  "local");
       else
         parsePrimary(); // unknown function: the call diagnostic explains it
       return false;
     }
     if (tok(1).kind == TokenKind::Assign)
-      error(t, "'" + t.text + "' has no node: write plugs as Node." + t.text + " (the "
+      error(t, "'" + std::string(t.text) + "' has no node: write plugs as Node." + std::string(t.text) + " (the "
                "expression's default object is not known here)");
     else
       error(t, melCommandMessage(t.text));
@@ -524,7 +524,7 @@ private:
                                                                 : ast::LocalType::Float;
     do {
       if (!at(TokenKind::Local) || tok().text.find('.') != std::string::npos) {
-        error(tok(), "expected a variable name ($name) after '" + typeTok.text + "', found " +
+        error(tok(), "expected a variable name ($name) after '" + std::string(typeTok.text) + "', found " +
                          found(tok()));
         return false;
       }
@@ -566,8 +566,8 @@ private:
     }
     if (tok().kind == TokenKind::Local && tok().text.find('.') != std::string::npos) {
       // Autodesk, "Vectors": "You cannot use the accessors to set individual parts of a vector".
-      std::string base = tok().text.substr(0, tok().text.find('.'));
-      error(tok(), "MEL cannot assign a vector component ('" + tok().text + "'); assign the "
+      std::string base(tok().text.substr(0, tok().text.find('.')));
+      error(tok(), "MEL cannot assign a vector component ('" + std::string(tok().text) + "'); assign the "
                    "whole vector, e.g. " + base + " = <<" + base + ".x, 5.5, " + base + ".z>>");
       return false;
     }
@@ -620,7 +620,7 @@ private:
                      targetAsValue(target), std::move(one));
     }
     default:
-      error(opTok, "expected '=' after " + describe(target.kind) + " '" + target.text +
+      error(opTok, "expected '=' after " + describe(target.kind) + " '" + std::string(target.text) +
                        "', found " + found(opTok));
       return nullptr;
     }
@@ -662,8 +662,8 @@ private:
   }
 
   /// A local name no text can spell (`<...>`), unique in the file.
-  std::string hiddenName(const std::string &what) {
-    return "<" + what + " " + std::to_string(++hiddenNames_) + ">";
+  std::string hiddenName(std::string_view what) {
+    return "<" + std::string(what) + " " + std::to_string(++hiddenNames_) + ">";
   }
 
   /// The value a compound assignment reads from its target.
@@ -674,7 +674,7 @@ private:
                                                             : Expr::Kind::Local,
                         target.loc);
     e->index = target.index;
-    e->name = target.kind == TokenKind::OutputRef ? std::string() : target.text;
+    e->name = target.kind == TokenKind::OutputRef ? std::string() : std::string(target.text);
     e->length = target.length;
     return e;
   }
@@ -682,7 +682,7 @@ private:
   /// A plug read: one Plug node, or for a compound attribute (`A.t`) a
   /// vector of its X, Y and Z children.
   ExprPtr plugValue(const Token &t) {
-    auto plug = [&](const std::string &name) {
+    auto plug = [&](std::string_view name) {
       auto e = make<Expr>(Expr::Kind::Plug, t.loc);
       e->name = name;
       e->length = t.length;
@@ -985,7 +985,7 @@ private:
       if (opTok.kind == TokenKind::PlusPlus || opTok.kind == TokenKind::MinusMinus) {
         // Postfix `$x++` inside an expression changes $x while it is read:
         // the runtime computes values without side effects.
-        error(opTok, "'" + opTok.text + "' (increment/decrement) is not supported in an "
+        error(opTok, "'" + std::string(opTok.text) + "' (increment/decrement) is not supported in an "
                      "expression; write '$x = $x " + opTok.text[0] + " 1;' as its own statement");
         return nullptr;
       }
@@ -1038,7 +1038,7 @@ private:
     case TokenKind::Not: op = UnaryOp::Not; break;
     case TokenKind::MinusMinus:
     case TokenKind::PlusPlus:
-      error(t, "'" + t.text + "' (increment/decrement) is not supported in an expression; "
+      error(t, "'" + std::string(t.text) + "' (increment/decrement) is not supported in an expression; "
                               "for a double sign write '" + t.text[0] + " " + t.text[0] + "x'");
       return nullptr;
     default:
@@ -1137,7 +1137,7 @@ private:
     const Token t = advance();
     const size_t dot = t.text.find('.');
     if (dot != std::string::npos) {
-      const std::string suffix = t.text.substr(dot + 1);
+      const std::string suffix(t.text.substr(dot + 1));
       if (suffix != "x" && suffix != "y" && suffix != "z") {
         error(t, "'." + suffix + "' is not a vector component: write .x, .y or .z");
         return nullptr;
@@ -1199,7 +1199,7 @@ private:
     ExprPtr operand = parenthesized ? parseExpr(kUnaryPower) : parseExpression();
     if (!operand)
       return nullptr;
-    if (!parenthesized && !expect(TokenKind::RParen, "to close '" + type.text + "('"))
+    if (!parenthesized && !expect(TokenKind::RParen, "to close '" + std::string(type.text) + "('"))
       return nullptr;
     e->depth = operand->depth + 1;
     e->operands.push_back(std::move(operand));
@@ -1231,7 +1231,7 @@ private:
       if (isMelCommand(name.text))
         error(name, melCommandMessage(name.text));
       else
-        error(name, "unknown name '" + name.text + "': write plugs as Node.attribute, locals "
+        error(name, "unknown name '" + std::string(name.text) + "': write plugs as Node.attribute, locals "
                                                    "as $name, and calls as name(...)");
       return nullptr;
     }
@@ -1255,12 +1255,12 @@ private:
         call->operands.push_back(std::move(arg));
       } while (accept(TokenKind::Comma));
     }
-    if (!expect(TokenKind::RParen, "to close the call to '" + name.text + "'"))
+    if (!expect(TokenKind::RParen, "to close the call to '" + std::string(name.text) + "'"))
       return nullptr;
     unsigned arity = vectorFn ? vectorFn->arity : ir::arity(op);
     if (call->operands.size() != arity) {
       diag_.error(name.loc,
-                  "'" + name.text + "' takes " + std::to_string(arity) +
+                  "'" + std::string(name.text) + "' takes " + std::to_string(arity) +
                       (arity == 1 ? " argument (" : " arguments (") +
                       (vectorFn ? std::string(vectorFn->params)
                                 : builtinParameters(name.text)) +
@@ -1279,10 +1279,10 @@ private:
       return;
     }
     if (const Unsupported *u = unsupportedFunction(name.text)) {
-      error(name, "'" + name.text + "' is not supported: it " + u->why);
+      error(name, "'" + std::string(name.text) + "' is not supported: it " + u->why);
       return;
     }
-    std::string lowered = name.text;
+    std::string lowered(name.text);
     for (char &c : lowered)
       c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     std::string best;
@@ -1298,7 +1298,7 @@ private:
         best = maya;
       }
     }
-    std::string message = "unknown function '" + name.text + "'";
+    std::string message = "unknown function '" + std::string(name.text) + "'";
     if (!best.empty() && bestDistance <= 2 && 2 * bestDistance <= name.text.size())
       message += "; did you mean '" + best + "'?";
     error(name, message);
