@@ -26,7 +26,6 @@
 #include <array>
 #include <bit>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace rigc::backend {
 
@@ -146,26 +145,36 @@ private:
 constexpr uint64_t kMaxCountedNodes = 1000000000000; // 10^12
 constexpr uint64_t kSaturate = kMaxCountedNodes + 1;
 
+} // namespace
+
 /// The distinct constants (by bits) of the tree below `root`: the size of
 /// its constant table. A walk of the DAG below the root, each value once, so
-/// it costs no more than the code the output's encoding will write.
-size_t distinctConstants(const ir::Function &f, ir::ValueId root) {
-  std::unordered_set<ir::ValueId> seen{root};
-  std::vector<ir::ValueId> work{root};
-  std::unordered_set<uint32_t> bits;
-  while (!work.empty()) {
-    const ir::Instr &in = f.at(work.back());
-    work.pop_back();
+/// it costs no more than the code the output's encoding will write. The
+/// scratch lives in the encoder: a visit stamp per value (a new stamp per
+/// call, so nothing is cleared) and the bits found, sorted at the end; no
+/// hash set is built per output.
+size_t FunctionEncoder::distinctConstants(ir::ValueId root) {
+  if (visited_.size() != f_.body.size())
+    visited_.assign(f_.body.size(), 0);
+  const uint32_t stamp = ++stamp_;
+  work_.assign(1, root);
+  visited_[root] = stamp;
+  constantBits_.clear();
+  while (!work_.empty()) {
+    const ir::Instr &in = f_.at(work_.back());
+    work_.pop_back();
     if (in.op == ir::Op::Const)
-      bits.insert(std::bit_cast<uint32_t>(in.imm));
+      constantBits_.push_back(std::bit_cast<uint32_t>(in.imm));
     for (ir::ValueId o : in.operands)
-      if (seen.insert(o).second)
-        work.push_back(o);
+      if (visited_[o] != stamp) {
+        visited_[o] = stamp;
+        work_.push_back(o);
+      }
   }
-  return bits.size();
+  std::sort(constantBits_.begin(), constantBits_.end());
+  return static_cast<size_t>(std::unique(constantBits_.begin(), constantBits_.end()) -
+                             constantBits_.begin());
 }
-
-} // namespace
 
 /// Checks the IR the walk relies on and measures each value's tree as the
 /// encoding will have it: nodes (leaves counted once; kSaturate when more
@@ -252,7 +261,7 @@ bool FunctionEncoder::encode(unsigned outputIndex, EncodedExpression &out, std::
   }
   // Before the walk, so the message has the table's size, not the first
   // index past it. Only for a tree that fits: its DAG is then small.
-  if (const size_t constants = distinctConstants(f, o.value); constants > format::kMaxLeafIndex) {
+  if (const size_t constants = distinctConstants(o.value); constants > format::kMaxLeafIndex) {
     error = where() + ": output " + std::to_string(outputIndex) + " uses " +
             std::to_string(constants) + " distinct constants; at most " +
             std::to_string(format::kMaxLeafIndex) + " fit in one expression";

@@ -42,12 +42,18 @@ public:
 
 private:
   bool measureUpTo(ir::ValueId root, std::string &error);
+  size_t distinctConstants(ir::ValueId root);
 
   const ir::Function &f_;
   std::vector<uint64_t> size_;  ///< nodes of each measured value's tree, saturated
   std::vector<unsigned> height_; ///< and its depth
   std::string malformed_;       ///< why value malformedAt_ cannot be encoded
   ir::ValueId malformedAt_ = 0;
+  // distinctConstants' scratch, kept from one output to the next.
+  std::vector<uint32_t> visited_; ///< per value: the stamp of the last walk that reached it
+  uint32_t stamp_ = 0;
+  std::vector<ir::ValueId> work_;
+  std::vector<uint32_t> constantBits_;
 };
 
 /// Encodes output `outputIndex` of `f` (one FunctionEncoder::encode). Returns
