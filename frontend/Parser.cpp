@@ -14,9 +14,9 @@
 #include "rigc/PlugName.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cctype>
 #include <cmath>
-#include <deque>
 #include <optional>
 #include <utility>
 
@@ -190,7 +190,12 @@ private:
   // parser holds the current one and one of lookahead, never the file's.
   // A token needed after the parser moves on is kept as a copy.
   Lexer lexer_;
-  std::deque<Token> window_; ///< the current token, then lookahead
+  /// The current token, then lookahead: a ring of kWindow tokens from
+  /// windowStart_, windowSize_ of them read (tok(2) is the farthest look).
+  static constexpr size_t kWindow = 4;
+  Token window_[kWindow];
+  size_t windowStart_ = 0;
+  size_t windowSize_ = 0;
   DiagnosticEngine &diag_;
   size_t consumed_ = 0;      ///< tokens advanced past (for progress checks)
   unsigned depth_ = 0;
@@ -221,19 +226,23 @@ private:
 
   /// The token `ahead` places on (EndOfFile at and past the end).
   const Token &tok(size_t ahead = 0) {
-    while (window_.size() <= ahead) {
-      if (!window_.empty() && window_.back().kind == TokenKind::EndOfFile)
-        return window_.back();
-      window_.push_back(lexer_.next());
+    assert(ahead < kWindow);
+    while (windowSize_ <= ahead) {
+      if (windowSize_ > 0 && windowAt(windowSize_ - 1).kind == TokenKind::EndOfFile)
+        return windowAt(windowSize_ - 1);
+      window_[(windowStart_ + windowSize_) % kWindow] = lexer_.next();
+      ++windowSize_;
     }
-    return window_[ahead];
+    return windowAt(ahead);
   }
+  const Token &windowAt(size_t i) const { return window_[(windowStart_ + i) % kWindow]; }
   bool at(TokenKind k) { return tok().kind == k; }
   /// Moves past the current token and returns it (EndOfFile stays current).
   Token advance() {
     Token t = tok();
     if (t.kind != TokenKind::EndOfFile) {
-      window_.pop_front();
+      windowStart_ = (windowStart_ + 1) % kWindow;
+      --windowSize_;
       ++consumed_;
     }
     return t;
