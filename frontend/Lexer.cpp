@@ -247,8 +247,9 @@ private:
       t = make(TokenKind::Backtick, begin);
       return true;
     }
+    // Every operator is one or two characters (peek past the end is '\0').
     for (const Keyword &op : kOperators) {
-      if (op.spelling[0] == c && text_.substr(pos_, op.spelling.size()) == op.spelling) {
+      if (op.spelling[0] == c && (op.spelling.size() == 1 || peek(1) == op.spelling[1])) {
         pos_ += op.spelling.size();
         t = make(op.kind, begin);
         return true;
