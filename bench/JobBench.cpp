@@ -16,6 +16,16 @@
 //                             boundary costs (rigc/EngineConvention.h); its
 //                             results are checked first to be the Maya
 //                             convention's, converted, bit for bit
+//   BM_Job_World              the same on examples/world/world.ma's character
+//                             (16 joints, the arm's 4 animated; 12 helpers
+//                             driven by constraints, decomposeMatrix and
+//                             multMatrix, which the rig computes from world
+//                             matrices it composes from the arm's channels)
+//   BM_Job_WorldJointsOnly    the same scene's skeleton without any of those
+//                             nodes (bench/joints_only_scene.py): the same 4
+//                             animated joints, no rig, the helpers at bind.
+//                             BM_Job_World minus this is what the world-space
+//                             nodes cost per character
 //   BM_Job_Expressions        the job's rig program alone on the channel
 //                             arrays the job produced (what the VM benchmarks
 //                             of RigBench.cpp measure, on this rig)
@@ -31,6 +41,8 @@
 //                             first against the scalar job's, within the
 //                             accuracy docs/rig-format.md states
 //   BM_Job_BatchSkin/<w>      the same, also writing the skinning matrices
+//   BM_Job_WorldBatch/<w>, BM_Job_WorldJointsOnlyBatch/<w>  the batch job on
+//                             the world character and its skeleton alone
 //   BM_Job_ThreadPool/<t>     a batch of 64 characters through
 //                             rigc::evaluateBatch with t threads running jobs
 //                             (the caller plus a ThreadPool of t-1 workers,
@@ -39,6 +51,8 @@
 //                             so t=1 over t=2 is the scaling on two cores;
 //                             `parallelism` (process CPU / wall time) says
 //                             whether the threads actually ran at once.
+//   BM_Job_Crowd1000/<t>      the same with a crowd of 1000 characters per
+//                             batch (the 2-thread target is on this crowd)
 //
 // Each iteration takes a fresh animation pose from 64 precomputed ones (the
 // bind pose with every animated joint rotated by up to +-35 degrees per axis,
@@ -124,64 +138,107 @@ std::vector<Mat4> makePose(const rigc::Character &c, std::mt19937 &rng) {
   return pose;
 }
 
-std::vector<uint8_t> characterBytes() {
-  std::ifstream in(RIGC_JOB_CHARACTER_RIGC, std::ios::binary);
+std::vector<uint8_t> fileBytes(const char *path) {
+  std::ifstream in(path, std::ios::binary);
   return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), {});
 }
+std::vector<uint8_t> characterBytes() { return fileBytes(RIGC_JOB_CHARACTER_RIGC); }
 
+/// The character of the .rigc at `path` and its 64 poses, each run once and
+/// checked before timing: every job runs and gives finite matrices.
+JobWorkload loadWorkload(const char *path) {
+  JobWorkload w;
+  {
+    // allocs/iter = 0 means something only if the counter counts.
+    CountAllocations counting;
+    const uint64_t before = rigc_bench::allocationCount();
+    auto probe = std::make_unique<int>(1);
+    benchmark::DoNotOptimize(probe.get());
+    if (rigc_bench::allocationCount() != before + 1) {
+      w.error = "the allocation counter (bench/AllocCounter.cpp) does not count";
+      return w;
+    }
+  }
+  rigc::CharacterLoadStatus s = rigc::Character::load(fileBytes(path), w.character);
+  if (!s.ok) {
+    w.error = std::string("cannot load ") + path + ": " + s.message;
+    return w;
+  }
+  const rigc::Character &c = w.character;
+  std::mt19937 rng(7);
+  for (int k = 0; k < kPoses; ++k)
+    w.poses.push_back(makePose(c, rng));
+  std::vector<Mat4> model(c.jointCount());
+  std::vector<float> scratch(c.scratchFloats());
+  for (int k = 0; k < kPoses; ++k) {
+    if (!c.evaluate(w.poses[k], model, {}, scratch)) {
+      w.error = "the job refused its buffers";
+      return w;
+    }
+    for (const Mat4 &m : model)
+      for (float v : m)
+        if (!std::isfinite(v)) {
+          w.error = "the job produced a non-finite matrix";
+          return w;
+        }
+    w.channels.emplace_back(scratch.begin(), scratch.begin() + c.program().plugCount());
+  }
+  return w;
+}
+
+/// How many of the rig's outputs differ between the workload's first two poses.
+uint32_t outputsMoved(const JobWorkload &w, uint32_t &outputs) {
+  const rigc::Program &p = w.character.program();
+  uint32_t moved = 0;
+  outputs = 0;
+  for (uint32_t plug = 0; plug < p.plugCount(); ++plug)
+    if (p.isOutput(plug)) {
+      ++outputs;
+      moved += w.channels[0][plug] != w.channels[1][plug];
+    }
+  return moved;
+}
+
+/// The synthetic 147-joint character; the rig's outputs (the helpers'
+/// channels) must change with the pose.
 JobWorkload &jobWorkload() {
   static JobWorkload w = [] {
-    JobWorkload w;
-    {
-      // allocs/iter = 0 means something only if the counter counts.
-      CountAllocations counting;
-      const uint64_t before = rigc_bench::allocationCount();
-      auto probe = std::make_unique<int>(1);
-      benchmark::DoNotOptimize(probe.get());
-      if (rigc_bench::allocationCount() != before + 1) {
-        w.error = "the allocation counter (bench/AllocCounter.cpp) does not count";
-        return w;
-      }
-    }
-    rigc::CharacterLoadStatus s = rigc::Character::load(characterBytes(), w.character);
-    if (!s.ok) {
-      w.error = "cannot load " RIGC_JOB_CHARACTER_RIGC ": " + s.message;
+    JobWorkload w = loadWorkload(RIGC_JOB_CHARACTER_RIGC);
+    if (!w.error.empty())
       return w;
-    }
-    const rigc::Character &c = w.character;
-    std::mt19937 rng(7);
-    for (int k = 0; k < kPoses; ++k)
-      w.poses.push_back(makePose(c, rng));
-
-    // Check before timing: every job runs and gives finite matrices, and the
-    // rig's outputs (the helpers' channels) change with the pose.
-    std::vector<Mat4> model(c.jointCount());
-    std::vector<float> scratch(c.scratchFloats());
-    for (int k = 0; k < kPoses; ++k) {
-      if (!c.evaluate(w.poses[k], model, {}, scratch)) {
-        w.error = "the job refused its buffers";
-        return w;
-      }
-      for (const Mat4 &m : model)
-        for (float v : m)
-          if (!std::isfinite(v)) {
-            w.error = "the job produced a non-finite matrix";
-            return w;
-          }
-      w.channels.emplace_back(scratch.begin(), scratch.begin() + c.program().plugCount());
-    }
-    uint32_t outputs = 0, moved = 0;
-    for (uint32_t p = 0; p < c.program().plugCount(); ++p)
-      if (c.program().isOutput(p)) {
-        ++outputs;
-        moved += w.channels[0][p] != w.channels[1][p];
-      }
+    uint32_t outputs = 0;
+    const uint32_t moved = outputsMoved(w, outputs);
     // Some outputs only read scale channels, which the animation leaves at 1.
-    if (outputs < 134 || moved * 4 < outputs * 3) {
+    if (outputs < 134 || moved * 4 < outputs * 3)
       w.error = std::to_string(moved) + " of " + std::to_string(outputs) +
                 " rig outputs change with the pose";
-      return w;
-    }
+    return w;
+  }();
+  return w;
+}
+
+/// examples/world/world.ma as `rigc character` builds it: 16 joints, the
+/// arm's 4 animated, 12 helpers driven by constraints and matrix nodes (the
+/// rig computes world matrices and decompositions); its outputs must move.
+JobWorkload &worldWorkload() {
+  static JobWorkload w = [] {
+    JobWorkload w = loadWorkload(RIGC_JOB_WORLD_RIGC);
+    uint32_t outputs = 0;
+    if (w.error.empty() && outputsMoved(w, outputs) * 2 < outputs)
+      w.error = "the world character's rig outputs do not change with the pose";
+    return w;
+  }();
+  return w;
+}
+
+/// The same scene's skeleton alone (bench/joints_only_scene.py): the same 16
+/// joints and 4 animated ones, no rig, so the helpers keep their bind locals.
+JobWorkload &worldJointsWorkload() {
+  static JobWorkload w = [] {
+    JobWorkload w = loadWorkload(RIGC_JOB_WORLD_JOINTS_RIGC);
+    if (w.error.empty() && (w.character.jointCount() != worldWorkload().character.jointCount() ||
+                            w.character.animatedCount() != worldWorkload().character.animatedCount()))
+      w.error = "the world skeleton alone is not the world character's skeleton";
     return w;
   }();
   return w;
@@ -263,6 +320,9 @@ BENCHMARK_CAPTURE(BM_Job_SingleThread, single, false, jobWorkload)->Name("BM_Job
 BENCHMARK_CAPTURE(BM_Job_SingleThread, skin, true, jobWorkload)->Name("BM_Job_SingleThreadSkin");
 BENCHMARK_CAPTURE(BM_Job_SingleThread, zUp, false, zUpColumnWorkload)
     ->Name("BM_Job_SingleThreadZUpColumn");
+BENCHMARK_CAPTURE(BM_Job_SingleThread, world, false, worldWorkload)->Name("BM_Job_World");
+BENCHMARK_CAPTURE(BM_Job_SingleThread, worldJoints, false, worldJointsWorkload)
+    ->Name("BM_Job_WorldJointsOnly");
 
 /// The crowd of BM_Job_Batch: kBatch characters, each its own outputs, the
 /// poses of frame `frame` (character i takes pose (frame + i) % kPoses).
@@ -300,8 +360,8 @@ bool batchMatchesScalar(const JobWorkload &w, BatchCrowd &crowd) {
   return true;
 }
 
-void BM_Job_Batch(benchmark::State &state, bool skin) {
-  JobWorkload &w = jobWorkload();
+void BM_Job_Batch(benchmark::State &state, bool skin, JobWorkload &(*workload)()) {
+  JobWorkload &w = workload();
   const unsigned width = static_cast<unsigned>(state.range(0));
   if (!w.error.empty() || !rigc::Character::supportsBatchWidth(width)) {
     state.SkipWithError(!w.error.empty() ? w.error.c_str() : "this CPU lacks the width");
@@ -332,8 +392,13 @@ void BM_Job_Batch(benchmark::State &state, bool skin) {
   state.counters["allocs/iter"] =
       benchmark::Counter(static_cast<double>(allocs), benchmark::Counter::kAvgIterations);
 }
-BENCHMARK_CAPTURE(BM_Job_Batch, plain, false)->Name("BM_Job_Batch")->Arg(4)->Arg(8);
-BENCHMARK_CAPTURE(BM_Job_Batch, skin, true)->Name("BM_Job_BatchSkin")->Arg(4)->Arg(8);
+BENCHMARK_CAPTURE(BM_Job_Batch, plain, false, jobWorkload)->Name("BM_Job_Batch")->Arg(4)->Arg(8);
+BENCHMARK_CAPTURE(BM_Job_Batch, skin, true, jobWorkload)->Name("BM_Job_BatchSkin")->Arg(4)->Arg(8);
+BENCHMARK_CAPTURE(BM_Job_Batch, world, false, worldWorkload)->Name("BM_Job_WorldBatch")->Arg(4)->Arg(8);
+BENCHMARK_CAPTURE(BM_Job_Batch, worldJoints, false, worldJointsWorkload)
+    ->Name("BM_Job_WorldJointsOnlyBatch")
+    ->Arg(4)
+    ->Arg(8);
 
 /// Times `evaluate(buffer)` on the workload's channels, a fresh pose each
 /// iteration copied into the first channels of `buffer`, with allocation and
@@ -470,6 +535,9 @@ void runThreadPool(benchmark::State &state, int batch) {
 }
 void BM_Job_ThreadPool(benchmark::State &state) { runThreadPool(state, kBatch); }
 BENCHMARK(BM_Job_ThreadPool)->Arg(1)->Arg(2)->UseRealTime()->MeasureProcessCPUTime();
+// The crowd of issue 18's target: 1000 characters per batch on 1 and 2 threads.
+void BM_Job_Crowd1000(benchmark::State &state) { runThreadPool(state, 1000); }
+BENCHMARK(BM_Job_Crowd1000)->Arg(1)->Arg(2)->UseRealTime()->MeasureProcessCPUTime();
 // Growth: 1, 10 and 100 characters' jobs per batch on one thread; per_character
 // should stay flat (each job is independent; only the caches fill up).
 void BM_Job_Growth(benchmark::State &state) { runThreadPool(state, static_cast<int>(state.range(1))); }

@@ -5,6 +5,10 @@
 #     --write-character`, for bench/JobBench.cpp;
 #   * the same rig at 134, 1340 and 13400 expressions (utils/make_synthetic_rig.py) for the
 #     in-process compile-time growth of bench/CompileBench.cpp;
+#   * examples/world/world.ma (an arm whose helpers are driven by constraints and matrix nodes)
+#     built by `rigc character`, and the same scene's skeleton alone (bench/joints_only_scene.py:
+#     its joints, no other node; the arm's four joints animated, the helpers at their bind pose),
+#     so the job's cost is timed with and without the world-space nodes;
 #   * a 45-character "game" (45 seeds, one joint-name prefix each so their plugs never collide,
 #     6030 expressions) that BM_CompileGame_Process compiles by running the rigc executable.
 set(job_dir ${RIGC_BENCH_GEN}/job)
@@ -23,6 +27,26 @@ add_custom_command(
   COMMAND rigc pose ${character_json} --write-character ${character_rigc}
   DEPENDS rigc ${character_json} ${character_xml}
   COMMENT "Compiling the synthetic character to a .rigc")
+
+set(world_scene ${PROJECT_SOURCE_DIR}/examples/world/world.ma)
+set(world_rigc ${job_dir}/world.rigc)
+set(world_joints_scene ${job_dir}/world-joints.ma)
+set(world_joints_rigc ${job_dir}/world-joints.rigc)
+add_custom_command(
+  OUTPUT ${world_rigc}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${job_dir}
+  COMMAND rigc character ${world_scene} -o ${world_rigc}
+  DEPENDS rigc ${world_scene}
+  COMMENT "Building the world-space character examples/world/world.ma")
+add_custom_command(
+  OUTPUT ${world_joints_rigc}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${job_dir}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/joints_only_scene.py ${world_scene}
+          > ${world_joints_scene}
+  COMMAND rigc character ${world_joints_scene} --allow-empty --animated root,shoulder,elbow,wrist
+          -o ${world_joints_rigc}
+  DEPENDS rigc ${world_scene} ${CMAKE_CURRENT_SOURCE_DIR}/joints_only_scene.py
+  COMMENT "Building the world scene's skeleton alone")
 
 # What `rigc compile -O<level>` writes for the character's rig: BM_Compile's in-process
 # compile must give these bytes exactly.
@@ -78,7 +102,8 @@ string(REPLACE ";" "\n" game_lines "${game_files}")
 file(GENERATE OUTPUT ${game_list} CONTENT "${game_lines}\n")
 
 add_custom_target(rigc-bench-job-workloads
-  DEPENDS ${character_rigc} ${character_xml} ${character_rigbs} ${growth_files} ${game_files})
+  DEPENDS ${character_rigc} ${character_xml} ${character_rigbs} ${growth_files} ${game_files}
+          ${world_rigc} ${world_joints_rigc})
 add_dependencies(rigc-bench rigc-bench-job-workloads rigc)
 
 target_sources(rigc-bench PRIVATE
@@ -89,6 +114,8 @@ target_sources(rigc-bench PRIVATE
 target_compile_definitions(rigc-bench PRIVATE
   RIGC_JOB_CHARACTER_RIGC="${character_rigc}"
   RIGC_JOB_CHARACTER_XML="${character_xml}"
+  RIGC_JOB_WORLD_RIGC="${world_rigc}"
+  RIGC_JOB_WORLD_JOINTS_RIGC="${world_joints_rigc}"
   RIGC_JOB_GROWTH_DIR="${job_dir}"
   RIGC_JOB_CHARACTER_RIGB_PREFIX="${job_dir}/synthetic147-O"
   RIGC_JOB_GAME_LIST="${game_list}"
