@@ -6,8 +6,9 @@
 RESULTS.json is `rigc-bench --benchmark_out=... --benchmark_out_format=json`, run with
 repetitions (the median of each benchmark is used when present). SIZES.json is written by
 utils/bench.sh: compiled-rig bytes measured with the rigc of the same build. Every ratio compares
-two figures of this one run. The chart data is one line per engine of workload (2): name and ns
-per character, for utils/plot_performance.sh.
+two figures of this one run. The chart data is one line per bar for utils/plot_performance.sh:
+name, ns per character and kind: `expressions` for each engine of workload (2), `job` for the
+whole pose job of its 147-joint character (scalar, batch of 4, batch of 8).
 """
 import argparse
 import json
@@ -72,6 +73,43 @@ ENGINE_LABELS = {
 }
 
 
+# The batch job's rows of the job table: benchmark, label (per character, the crowd of 64).
+BATCH_JOB_ROWS = [
+    ("BM_Job_Batch/4", "batch job, 4 characters per step (float)"),
+    ("BM_Job_Batch/8", "batch job, 8 characters per step (float, AVX2)"),
+    ("BM_Job_BatchSkin/4", "batch job, 4 per step, with skinning matrices"),
+    ("BM_Job_BatchSkin/8", "batch job, 8 per step, with skinning matrices"),
+]
+
+# The world scene's job and its skeleton alone (bench/JobBench.cpp says what each holds).
+WORLD_JOB_ROWS = [
+    ("BM_Job_World", "with its constraints and matrix nodes (12 helpers driven), scalar job"),
+    ("BM_Job_WorldJointsOnly", "its skeleton alone (no node, helpers at bind), scalar job"),
+    ("BM_Job_WorldBatch/4", "with its nodes, batch job, 4 per step"),
+    ("BM_Job_WorldJointsOnlyBatch/4", "its skeleton alone, batch job, 4 per step"),
+    ("BM_Job_WorldBatch/8", "with its nodes, batch job, 8 per step"),
+    ("BM_Job_WorldJointsOnlyBatch/8", "its skeleton alone, batch job, 8 per step"),
+]
+
+# The chart's bars for the whole job (the expressions of rig (2) plus the pose conversion of
+# its 147-joint character), beside the expression engines of table (2).
+JOB_CHART_ROWS = [
+    ("BM_Job_SingleThread", None, "whole pose job, scalar (double)"),
+    ("BM_Job_Batch/4", "per_character", "whole pose job, batch of 4 (float)"),
+    ("BM_Job_Batch/8", "per_character", "whole pose job, batch of 8 (float, AVX2)"),
+]
+
+
+def job_chart_rows(get):
+    """(label, ns per character) of each whole-job bar the run measured."""
+    rows = []
+    for name, counter, label in JOB_CHART_ROWS:
+        e = get(name)
+        if e and (counter is None or counter in e):
+            rows.append((label, ns(e) if counter is None else e[counter] * 1e9))
+    return rows
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("results")
@@ -122,7 +160,7 @@ def main():
             allocs_text = "—" if allocs is None else f"{allocs:.0f}"
             w(f"| {label} | {per_char:,.1f} | {per_expr:,.2f} | {per_char / ref_ns:.2f} | {allocs_text} |")
             if workload == "Synthetic134":
-                chart.append((label, per_char))
+                chart.append((label, per_char, "expressions"))
         w("")
 
     # --- crowd --------------------------------------------------------------------------------
@@ -158,10 +196,7 @@ def main():
             if e:
                 w(f"| {label} | {fmt_ns(ns(e))} | {e.get('allocs/iter', 0):.0f} |")
         # The batch job (Character::evaluateMany), the crowd of 64, per character.
-        for name, label in [("BM_Job_Batch/4", "batch job, 4 characters per step (float)"),
-                            ("BM_Job_Batch/8", "batch job, 8 characters per step (float, AVX2)"),
-                            ("BM_Job_BatchSkin/4", "batch job, 4 per step, with skinning matrices"),
-                            ("BM_Job_BatchSkin/8", "batch job, 8 per step, with skinning matrices")]:
+        for name, label in BATCH_JOB_ROWS:
             e = get(name)
             if e and "per_character" in e:
                 w(f"| {label} | {fmt_ns(e['per_character'] * 1e9)} | {e.get('allocs/iter', 0):.0f} |")
@@ -170,12 +205,27 @@ def main():
             if e:
                 w(f"| {n} character{'s' if n > 1 else ''} per batch, one thread (wall time) | "
                   f"{fmt_ns(e['per_character'] * 1e9)} | {e.get('allocs/iter', 0):.0f} |")
-        for threads in (1, 2):
-            e = get(f"BM_Job_ThreadPool/{threads}/process_time/real_time")
-            if e:
-                w(f"| batch of 64 on {threads} thread{'s' if threads > 1 else ''} (wall time, "
-                  f"parallelism {e.get('parallelism', 0):.2f}) | {fmt_ns(e['per_character'] * 1e9)} | "
-                  f"{e.get('allocs/iter', 0):.0f} |")
+        for bench, crowd in (("BM_Job_ThreadPool", "batch of 64"), ("BM_Job_Crowd1000", "crowd of 1000")):
+            for threads in (1, 2):
+                e = get(f"{bench}/{threads}/process_time/real_time")
+                if e:
+                    w(f"| {crowd} on {threads} thread{'s' if threads > 1 else ''} (wall time, "
+                      f"parallelism {e.get('parallelism', 0):.2f}) | {fmt_ns(e['per_character'] * 1e9)} | "
+                      f"{e.get('allocs/iter', 0):.0f} |")
+        w("")
+        for label, value in job_chart_rows(get):
+            chart.append((label, value, "job"))
+
+    # --- world-space nodes --------------------------------------------------------------------
+    world_rows = [(label, e) for label, e in ((label, get(name)) for name, label in WORLD_JOB_ROWS) if e]
+    if world_rows:
+        w("#### The job with and without world-space nodes (examples/world/world.ma, 16 joints, 4 animated)")
+        w("")
+        w("| measurement | time per character | allocations |")
+        w("|---|---:|---:|")
+        for label, e in world_rows:
+            value = e["per_character"] * 1e9 if "per_character" in e else ns(e)
+            w(f"| {label} | {fmt_ns(value)} | {e.get('allocs/iter', 0):.0f} |")
         w("")
 
     # --- compile ------------------------------------------------------------------------------
@@ -239,10 +289,20 @@ def main():
     e = get("BM_Job_SingleThread")
     target("whole job ≤ 5 µs per character, single thread", e and ns(e), e is not None and ns(e) <= 5000,
            fmt_ns(ns(e)) if e else "")
+    target("scalar job (double) ≤ 4 µs per character, single thread", e and ns(e),
+           e is not None and ns(e) <= 4000, fmt_ns(ns(e)) if e else "")
+    batch = [get(f"BM_Job_Batch/{width}") for width in (4, 8)]
+    batch = [b["per_character"] * 1e9 for b in batch if b and "per_character" in b]
+    target("batch job ≤ 2 µs per character, single thread (the faster width)", min(batch) if batch else None,
+           bool(batch) and min(batch) <= 2000, fmt_ns(min(batch)) if batch else "")
     e1, e2 = get("BM_Job_ThreadPool/1/process_time/real_time"), get("BM_Job_ThreadPool/2/process_time/real_time")
     if e1 and e2:
         s = e1["per_character"] / e2["per_character"]
         target("thread pool ≥ 1.8× on 2 cores", s, s >= 1.8, f"{s:.2f}×")
+    e1, e2 = get("BM_Job_Crowd1000/1/process_time/real_time"), get("BM_Job_Crowd1000/2/process_time/real_time")
+    if e1 and e2:
+        s = e1["per_character"] / e2["per_character"]
+        target("crowd of 1000 on 2 threads ≥ 1.9× one thread", s, s >= 1.9, f"{s:.2f}×")
     e = get("BM_Compile/2")
     target("-O2 compile of rig (2) < 1 ms in process", e and ns(e), e is not None and ns(e) < 1e6,
            fmt_ns(ns(e)) if e else "")
@@ -268,8 +328,8 @@ def main():
     with open(args.markdown, "w") as f:
         f.write("\n".join(out) + "\n")
     with open(args.chart_data, "w") as f:
-        for label, v in sorted(chart, key=lambda c: c[1]):
-            f.write(f"\"{label}\" {v:.2f}\n")
+        for label, v, kind in sorted(chart, key=lambda c: c[1]):
+            f.write(f"\"{label}\" {v:.2f} {kind}\n")
 
 
 if __name__ == "__main__":
