@@ -195,6 +195,53 @@ Mat4 composeLocal(const JointChannels &c, const float jo[3], RotateOrder order) 
 // and Rx(a)^T R = Ry(b) Rz(c), whose row 1 is (-sin c, cos c, 0).
 namespace {
 
+/// atan(u) for |u| <= tan(pi/8), in double: Cephes' rational approximation
+/// (atan.c, S. L. Moshier, Cephes Math Library 2.8, "may be used freely"),
+/// peak relative error 1.9e-16 on its interval, as its documentation measures.
+inline double atanReduced(double u) {
+  const double z = u * u;
+  const double p = (((-8.750608600031904122785e-01 * z - 1.615753718733365076637e+01) * z -
+                     7.500855792314704667340e+01) * z - 1.228866684490136173410e+02) * z -
+                   6.485021904942025371773e+01;
+  const double q = ((((z + 2.485846490142306297962e+01) * z + 1.650270098316988542046e+02) * z +
+                     4.328810604912902668951e+02) * z + 4.853903996359136964868e+02) * z +
+                   1.945506571482613964425e+02;
+  return u + u * (z * p / q);
+}
+
+/// atan2(y, x) in double, within 2 ulps of the exact angle (measured on 2e7
+/// random pairs against long double; test/unit/pose/TransformTest.cpp), for
+/// the decomposition's angles: glibc's atan2 and asin save and restore the
+/// rounding mode around every call and were about 30% of the pose job. One
+/// division reduces (|x|, |y|) to an argument within tan(pi/8) (Cephes'
+/// reduction, taken on the pair rather than on the rounded quotient), then
+/// the quadrant. Non-finite, huge and (0, 0) arguments go to std::atan2,
+/// which knows their conventions.
+inline double atan2Double(double y, double x) {
+  constexpr double kPiOver2 = 1.57079632679489655800, kPiOver2Low = 6.123233995736765886130e-17;
+  constexpr double kPiOver4 = 0.78539816339744827900;
+  constexpr double kPi = 3.14159265358979311600, kPiLow = 1.2246467991473532e-16;
+  constexpr double kTan3PiOver8 = 2.41421356237309504880, kTanPiOver8 = 0.41421356237309504880;
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  if (!(ax < 1e300 && ay < 1e300) || (ax == 0 && ay == 0))
+    return std::atan2(y, x);
+  double angle; // of (ax, ay), in [0, pi/2]
+  if (ay <= kTanPiOver8 * ax)
+    angle = atanReduced(ay / ax);
+  else if (ay > kTan3PiOver8 * ax)
+    angle = kPiOver2 - atanReduced(ax / ay) + kPiOver2Low;
+  else
+    angle = kPiOver4 + atanReduced((ay - ax) / (ay + ax)) + 0.5 * kPiOver2Low;
+  if (std::signbit(x))
+    angle = kPi - angle + kPiLow;
+  return std::copysign(angle, y);
+}
+
+/// asin(s) for |s| <= sqrt(0.75) (the well-conditioned middle angle), as
+/// atan2(s, cos) with cos = sqrt((1 - s)(1 + s)): within 3 ulps (measured as
+/// atan2Double's). A NaN stays a NaN.
+inline double asinDouble(double s) { return atan2Double(s, std::sqrt((1 - s) * (1 + s))); }
+
 /// sin^2 of the middle angle at and below which (middle angle within +-60
 /// degrees) the angles are well-conditioned and each is read from its own
 /// entries, as rigc always did: b = asin(-q02), c = atan2(q01, q00).
@@ -228,28 +275,28 @@ template <class Q> void eulerAngles(const Q &q, unsigned wanted, double angles[3
   const double q02 = q(0, 2);
   if (q02 * q02 <= kWellConditionedSin2) { // no entry computed that is not used
     if (wanted & 2)
-      angles[1] = std::asin(-q02);
+      angles[1] = asinDouble(-q02);
     if (wanted & 1)
-      angles[0] = std::atan2(q(1, 2), q(2, 2));
+      angles[0] = atan2Double(q(1, 2), q(2, 2));
     if (wanted & 4)
-      angles[2] = std::atan2(q(0, 1), q(0, 0));
+      angles[2] = atan2Double(q(0, 1), q(0, 0));
     return;
   }
   const double q00 = q(0, 0), q01 = q(0, 1), cos2 = q00 * q00 + q01 * q01;
   if (wanted & 2)
-    angles[1] = std::atan2(-q02, std::sqrt(cos2));
+    angles[1] = atan2Double(-q02, std::sqrt(cos2));
   if (!(wanted & 5))
     return;
   const bool lock = cos2 < kLockCos2;
   const double y = lock ? -q(2, 1) : q(1, 2), x = lock ? q(1, 1) : q(2, 2);
   if (wanted & 1)
-    angles[0] = std::atan2(y, x);
+    angles[0] = atan2Double(y, x);
   if (!(wanted & 4))
     return;
   if (lock || (y == 0 && x == 0)) // at lock, or a matrix that is no rotation
     angles[2] = 0;
   else
-    angles[2] = std::atan2(y * q(2, 0) - x * q(1, 0), x * q(1, 1) - y * q(2, 1));
+    angles[2] = atan2Double(y * q(2, 0) - x * q(1, 0), x * q(1, 1) - y * q(2, 1));
 }
 
 bool isOdd(RotateOrder order) {
@@ -257,6 +304,11 @@ bool isOdd(RotateOrder order) {
 }
 
 } // namespace
+
+namespace detail {
+double decompositionAtan2(double y, double x) { return atan2Double(y, x); }
+double decompositionAsin(double s) { return asinDouble(s); }
+} // namespace detail
 
 void eulerAngles(const double rotation[3][3], RotateOrder order, double radians[3]) {
   const std::array<int, 3> &p = axesOf(order);

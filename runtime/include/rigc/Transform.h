@@ -78,6 +78,15 @@ JointChannels decomposeLocal(const Mat4 &local, const float jointOrientDegrees[3
 /// matrix once scale, rotate axis and joint orient are removed.
 void eulerAngles(const double rotation[3][3], RotateOrder order, double radians[3]);
 
+namespace detail {
+/// The atan2 and asin (for |s| <= sqrt(3)/2) eulerAngles and decomposeLocal
+/// use: double precision within 2 and 3 ulps of the exact angle, inline and
+/// without glibc's rounding-mode save and restore per call (Transform.cpp).
+/// Declared for their test.
+double decompositionAtan2(double y, double x);
+double decompositionAsin(double s);
+} // namespace detail
+
 /// A joint orient's rotation matrix (and its inverse, the transpose), and the
 /// rotate axis's when it is not zero, in the double precision composeLocal
 /// and decomposeLocal compute them in. Both are bind-time constants, so the

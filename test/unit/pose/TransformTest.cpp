@@ -310,3 +310,46 @@ TEST(Transform, NoRotateAxisAndNoParentScaleChangeNoBit) {
 }
 
 } // namespace
+
+namespace {
+/// |got - exact| in units of the last place of the double nearest `exact`.
+double ulpsFrom(double got, long double exact) {
+  const double nearest = static_cast<double>(exact);
+  const double ulp = std::nextafter(std::fabs(nearest), INFINITY) - std::fabs(nearest);
+  return static_cast<double>(std::fabs(static_cast<long double>(got) - exact)) / ulp;
+}
+} // namespace
+
+// The decomposition's own atan2 and asin against the C library's long double
+// ones (64-bit mantissas, an independent computation): within 2 and 3 ulps on
+// random arguments in every quadrant, with one coordinate far smaller than the
+// other too; and atan2's special cases (signed zeros, infinities, NaN) are
+// the C library's.
+TEST(Transform, DecompositionAtan2AndAsinAreDoublePrecision) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> coordinate(-1, 1), sine(-0.8660254037844386, 0.8660254037844386);
+  double atan2Worst = 0, asinWorst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    double y = coordinate(rng), x = coordinate(rng);
+    if (i % 3 == 1)
+      y *= 1e-7;
+    if (i % 3 == 2)
+      x *= 1e-7;
+    atan2Worst = std::max(atan2Worst, ulpsFrom(detail::decompositionAtan2(y, x), atan2l(y, x)));
+    const double s = sine(rng);
+    asinWorst = std::max(asinWorst, ulpsFrom(detail::decompositionAsin(s), asinl(s)));
+  }
+  EXPECT_LE(atan2Worst, 2.0);
+  EXPECT_LE(asinWorst, 3.0);
+  const double specials[] = {0.0, -0.0, 1.0, -1.0, INFINITY, -INFINITY, NAN};
+  for (double y : specials)
+    for (double x : specials) {
+      const double got = detail::decompositionAtan2(y, x), want = std::atan2(y, x);
+      if (std::isnan(want)) {
+        EXPECT_TRUE(std::isnan(got)) << y << ", " << x;
+        continue;
+      }
+      EXPECT_NEAR(got, want, 4e-16) << y << ", " << x;
+      EXPECT_EQ(std::signbit(got), std::signbit(want)) << y << ", " << x;
+    }
+}
