@@ -37,6 +37,8 @@
 //===----------------------------------------------------------------------===//
 #include "rigc/Character.h"
 
+#include "CloneForAvx2.h"
+
 #include "rigc/PlugName.h"
 #include "rigc/ThreadPool.h"
 
@@ -506,7 +508,7 @@ bool Character::evaluate(std::span<const Mat4> animPose, std::span<Mat4> renderM
   return true;
 }
 
-void Character::evaluateInMayaBasis(std::span<const Mat4> animPose, std::span<Mat4> renderModel,
+RIGC_CLONE_FOR_AVX2 void Character::evaluateInMayaBasis(std::span<const Mat4> animPose, std::span<Mat4> renderModel,
                                     std::span<Mat4> skinning, std::span<float> scratch) const {
   using character_format::kNoIndex;
   const uint32_t n = jointCount();

@@ -1,5 +1,6 @@
 #include "rigc/Transform.h"
 
+#include "CloneForAvx2.h"
 #include "Lanes.h"
 
 #include <cmath>
@@ -71,7 +72,7 @@ using Row = std::array<float, 4>;
 #endif
 } // namespace
 
-Mat4 inverseAffine(const Mat4 &m) {
+RIGC_CLONE_FOR_AVX2 Mat4 inverseAffine(const Mat4 &m) {
   // Invert the 3x3 part by cofactors, then the translation: t' = -t * A^-1.
   double a[3][3];
   for (int i = 0; i < 3; ++i)
@@ -319,7 +320,7 @@ void eulerAngles(const double rotation[3][3], RotateOrder order, double radians[
     radians[p[n]] = sign * angles[n];
 }
 
-void decomposeLocal(const Mat4 &local, const OrientMatrix &jo, RotateOrder order, unsigned wanted,
+RIGC_CLONE_FOR_AVX2 void decomposeLocal(const Mat4 &local, const OrientMatrix &jo, RotateOrder order, unsigned wanted,
                     JointChannels &c, const float *parentScale) {
   for (int k = 0; k < 3; ++k)
     if (wanted >> k & 1)
