@@ -13,7 +13,20 @@
 //===----------------------------------------------------------------------===//
 #pragma once
 
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && defined(__ELF__)
+// Not under the sanitizers: with the clones the ThreadSanitizer tests
+// (tsan-reload, tsan-crowd) segfaulted at start-up, before any test ran (an
+// ifunc resolver runs before the sanitizer's runtime is set up).
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer) || __has_feature(address_sanitizer) || __has_feature(memory_sanitizer)
+#define RIGC_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+#define RIGC_SANITIZED 1
+#endif
+
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(RIGC_SANITIZED)
 #define RIGC_CLONE_FOR_AVX2 __attribute__((target_clones("avx2", "default")))
 #else
 #define RIGC_CLONE_FOR_AVX2
