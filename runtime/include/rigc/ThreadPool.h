@@ -7,7 +7,10 @@
 // the same n every frame a character is evaluated by the same thread (its
 // buffers stay in that core's cache) unless a thread falls behind, and a call
 // never waits on a lock; the mutex and condition variable only wake the
-// workers at the start of a batch and signal its end. One batch runs at a
+// workers at the start of a batch and signal its end, and only when they have
+// been idle for a while: a waiting thread first spins about 200 us on the
+// generation or the idle count (a sleeping thread's wake-up cost 20-40 us on
+// the development VM, twice per batch; ThreadPool.cpp). One batch runs at a
 // time per pool.
 //
 //===----------------------------------------------------------------------===//
@@ -54,9 +57,11 @@ private:
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable wake_, finished_;
-  uint64_t generation_ = 0; ///< guarded by mutex_
-  unsigned busy_ = 0;       ///< workers inside the current batch, guarded by mutex_
-  bool stop_ = false;
+  /// Written under mutex_ (so a sleeping worker cannot miss it), read by
+  /// spinning workers without it.
+  std::atomic<uint64_t> generation_{0};
+  std::atomic<unsigned> busy_{0}; ///< workers inside the current batch
+  std::atomic<bool> stop_{false};
   Task task_ = nullptr;
   void *ctx_ = nullptr;
   std::unique_ptr<Range[]> ranges_; ///< workers + 1
