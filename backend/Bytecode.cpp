@@ -10,7 +10,11 @@
 //                                table per expression)
 //   any other op              -> its row's BYTE (madd 0x04, cmplt 0x43, ...)
 // Constants are deduplicated by bits and numbered by first appearance in the
-// walk, as on the slides. Shared SSA values are written once per use: the
+// walk, as on the slides. A record lists only the inputs its tree reads, in
+// the function's order (so an expression that reads all of its inputs, as
+// the slides' do, keeps their numbers): each of a stage's sixteen matrix
+// outputs reads a few of its inputs, and listing all of them cost a varint
+// each and wide leaves for the high numbers. Shared SSA values are written once per use: the
 // bytecode is a tree. Size and depth are measured in one pass over the body
 // (which is in dependency order) before the walk, so a huge unfolded DAG or a
 // deep chain is refused without recursing into it; the finished code is then
@@ -45,7 +49,9 @@ bool fusesIntoSelect(const ir::Function &f, ir::ValueId v) {
 
 class Encoder {
 public:
-  Encoder(const ir::Function &f, EncodedExpression &out) : f_(f), out_(out) {}
+  /// `local` renumbers the function's inputs (empty: the function's numbers).
+  Encoder(const ir::Function &f, EncodedExpression &out, std::vector<unsigned> local)
+      : f_(f), out_(out), local_(std::move(local)) {}
 
   bool leaf(uint8_t kind, uint8_t wideKind, unsigned index, const char *what) {
     if (index >= format::kMaxLeafIndex) {
@@ -76,7 +82,8 @@ public:
       return leaf(format::kKindConstant, format::kKindWideConstant, k, "constant");
     }
     case ir::Op::Input:
-      return leaf(format::kKindInput, format::kKindWideInput, in.index, "input");
+      return leaf(format::kKindInput, format::kKindWideInput,
+                  in.index < local_.size() ? local_[in.index] : in.index, "input");
     case ir::Op::Select: {
       const ir::ValueId cond = in.operands[0];
       if (fusesIntoSelect(f_, cond)) {
@@ -138,6 +145,7 @@ private:
   EncodedExpression &out_;
   std::vector<uint32_t> constantBits_;
   std::unordered_map<uint32_t, unsigned> tableStart_; ///< table -> its first .c index
+  std::vector<unsigned> local_; ///< function input -> its .i index
 };
 
 /// Node counts are added up to this and no further: anything above it is
@@ -163,6 +171,27 @@ size_t distinctConstants(const ir::Function &f, ir::ValueId root) {
         work.push_back(o);
   }
   return bits.size();
+}
+
+/// The function inputs the tree below `root` reads, in the function's order.
+std::vector<unsigned> readInputs(const ir::Function &f, ir::ValueId root) {
+  std::unordered_set<ir::ValueId> seen{root};
+  std::vector<ir::ValueId> work{root};
+  std::vector<bool> read(f.inputs.size(), false);
+  while (!work.empty()) {
+    const ir::Instr &in = f.at(work.back());
+    work.pop_back();
+    if (in.op == ir::Op::Input && in.index < read.size())
+      read[in.index] = true;
+    for (ir::ValueId o : in.operands)
+      if (seen.insert(o).second)
+        work.push_back(o);
+  }
+  std::vector<unsigned> inputs;
+  for (unsigned n = 0; n < read.size(); ++n)
+    if (read[n])
+      inputs.push_back(n);
+  return inputs;
 }
 
 } // namespace
@@ -265,10 +294,20 @@ bool FunctionEncoder::encode(unsigned outputIndex, EncodedExpression &out, std::
   }
   out.outputPlug = o.plug;
   out.init = o.init;
-  for (const ir::InputDecl &in : f.inputs)
-    out.inputPlugs.push_back(in.plug);
+  std::vector<unsigned> local;
+  if (numbering_ == InputNumbering::Read) {
+    out.inputIndices = readInputs(f, o.value);
+    local.assign(f.inputs.size(), 0);
+    for (unsigned n = 0; n < out.inputIndices.size(); ++n)
+      local[out.inputIndices[n]] = n;
+  } else {
+    for (unsigned n = 0; n < f.inputs.size(); ++n)
+      out.inputIndices.push_back(n);
+  }
+  for (unsigned n : out.inputIndices)
+    out.inputPlugs.push_back(f.inputs[n].plug);
   out.code.reserve(size_t(nodes));
-  Encoder enc(f, out);
+  Encoder enc(f, out, std::move(local));
   if (!enc.emit(o.value)) {
     error = where() + ": " + enc.error_;
     out = EncodedExpression();

@@ -23,7 +23,16 @@ namespace rigc::backend {
 /// One output tree in the seed's encoding.
 struct EncodedExpression {
   std::string outputPlug;
-  std::vector<std::string> inputPlugs;  ///< local input index -> plug (the i0, i1, ... of the record)
+  /// .i[n] -> plug: with InputNumbering::Read only the inputs this output's
+  /// tree reads, in the function's order (a stage's sixteen outputs each read
+  /// a few of its inputs: listing all of them cost a varint each).
+  std::vector<std::string> inputPlugs;
+  /// The function's input numbers of inputPlugs (the IR's `input n`).
+  std::vector<unsigned> inputIndices;
+  /// Plugs of the function no record of it reads, listed on its first record
+  /// only, so the plug table still holds every plug ir::rigPlugNames names
+  /// (the generated C++ numbers plugs the same way).
+  std::vector<std::string> unreadPlugs;
   float init = 0.0f;
   std::vector<float> constants;         ///< .c[k], numbered by first appearance in prefix order
   std::vector<uint8_t> code;            ///< prefix-order node bytes
@@ -33,9 +42,15 @@ struct EncodedExpression {
 /// tree are measured once for all of them (in body order, as far as the
 /// outputs asked so far need), so encoding all n outputs costs the body once
 /// plus the code written, not n times the body.
+/// How a record numbers its inputs: the function's .I[n] (the JSON output,
+/// whose records list the function's inputs), or only those its tree reads
+/// (the .rigb).
+enum class InputNumbering { Function, Read };
+
 class FunctionEncoder {
 public:
-  explicit FunctionEncoder(const ir::Function &f) : f_(f) {}
+  explicit FunctionEncoder(const ir::Function &f, InputNumbering numbering = InputNumbering::Read)
+      : f_(f), numbering_(numbering) {}
   /// Encodes output `outputIndex`. Returns false and sets `error` when the
   /// tree cannot be encoded (it names the limit that was hit).
   bool encode(unsigned outputIndex, EncodedExpression &out, std::string &error);
@@ -44,6 +59,7 @@ private:
   bool measureUpTo(ir::ValueId root, std::string &error);
 
   const ir::Function &f_;
+  InputNumbering numbering_;
   std::vector<uint64_t> size_;  ///< nodes of each measured value's tree, saturated
   std::vector<unsigned> height_; ///< and its depth
   std::string malformed_;       ///< why value malformedAt_ cannot be encoded

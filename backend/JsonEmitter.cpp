@@ -80,7 +80,7 @@ bool emitJson(const ir::Module &m, std::ostream &os, DiagnosticEngine &diag,
   size_t instructions = 0, constants = 0, bytes = 0, maxCodeLength = 0;
   for (size_t index : *order) {
     const ir::Function &f = m.functions[index];
-    FunctionEncoder encoder(f);
+    FunctionEncoder encoder(f, InputNumbering::Function);
     for (unsigned o = 0; o < f.outputs.size(); ++o) {
       std::vector<TreeNode> nodes;
       EncodedExpression encoded;

@@ -40,6 +40,8 @@ bool encodeRig(const ir::Module &m, const std::vector<size_t> &order,
   for (size_t fi : order) {
     const ir::Function &f = m.functions[fi];
     FunctionEncoder encoder(f);
+    std::vector<bool> read(f.inputs.size(), false);
+    const size_t first = records.size();
     for (unsigned k = 0; k < f.outputs.size(); ++k) {
       EncodedExpression e;
       std::string error;
@@ -49,10 +51,16 @@ bool encodeRig(const ir::Module &m, const std::vector<size_t> &order,
         continue;
       }
       e.outputPlug = ir::outputPlugName(f, k);
-      for (unsigned n = 0; n < e.inputPlugs.size(); ++n)
-        e.inputPlugs[n] = ir::inputPlugName(f, n);
+      for (unsigned n = 0; n < e.inputPlugs.size(); ++n) {
+        e.inputPlugs[n] = ir::inputPlugName(f, e.inputIndices[n]);
+        read[e.inputIndices[n]] = true;
+      }
       records.push_back(std::move(e));
     }
+    if (records.size() > first)
+      for (unsigned n = 0; n < f.inputs.size(); ++n)
+        if (!read[n])
+          records[first].unreadPlugs.push_back(ir::inputPlugName(f, n));
   }
   if (!ok)
     records.clear();
@@ -107,6 +115,8 @@ bool serializeRig(const std::vector<EncodedExpression> &records, std::vector<uin
   std::vector<std::string_view> plugs;
   for (const EncodedExpression &e : records) {
     for (const std::string &in : e.inputPlugs)
+      plugs.push_back(in);
+    for (const std::string &in : e.unreadPlugs)
       plugs.push_back(in);
     plugs.push_back(e.outputPlug);
   }
