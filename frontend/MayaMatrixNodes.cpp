@@ -420,15 +420,26 @@ ExprPtr quaternionPairBlend(MayaNodeInputs &in, std::string_view output, std::st
     return nullptr;
   const RotateOrder ro = static_cast<RotateOrder>(order);
   MatrixAlgebra A = algebra(in);
-  std::vector<ExprPtr> q = in.staged("rotation", [&] { // a stage: it reads its inputs itself
-    auto quaternionOf = [&](const char *which) {
+  // q_1 and q_2 are stages of their own: the slerp reads each of them in
+  // about ten places (d, theta, its sine, the weights), and the bytecode is
+  // a tree, so inline they were written out once per use in each of the
+  // four outputs (world.ma's u_pair_quat: 37 KB of code).
+  auto quaternionOf = [&](const char *which) {
+    return in.staged(std::string("quaternion") + which, [&] { // reads its inputs itself
       Vector3Exprs r;
       for (int k = 0; k < 3; ++k)
         r[k] = in.bind(in.value(std::string("inRotate") + "XYZ"[k] + which));
       return toVector(A.eulerQuaternion(r, ro));
-    };
+    });
+  };
+  std::vector<ExprPtr> q = in.staged("rotation", [&] { // a stage: it reads its inputs itself
+    std::vector<ExprPtr> q1 = quaternionOf("1"), q2 = quaternionOf("2");
+    for (ExprPtr &e : q1)
+      e = in.bind(std::move(e));
+    for (ExprPtr &e : q2)
+      e = in.bind(std::move(e));
     ExprPtr weight = in.bind(in.value("weight"));
-    return toVector(A.slerp(quaternionOf("1"), quaternionOf("2"), weight, false));
+    return toVector(A.slerp(q1, q2, weight, false));
   });
   std::array<ExprPtr, 4> atoms;
   for (int j = 0; j < 4; ++j)
