@@ -673,27 +673,36 @@ ExprPtr aimConstraint(MayaNodeInputs &in, std::string_view output, std::string &
   // bytecode is a tree; a normalization of a product of matrices unfolds).
   auto directions = [&] {
     return in.staged("directions", [&] {
-      MatrixExprs cpim = readMatrix(in, "constraintParentInverseMatrix");
-      Vector3Exprs pivot = readVector(in, "constraintTranslate");
-      Vector3Exprs rp = readVector(in, "constraintRotatePivot"), rt = readVector(in, "constraintRotateTranslate");
-      for (int k = 0; k < 3; ++k)
-        pivot[k] = A.atom(A.add(A.add(std::move(pivot[k]), std::move(rp[k])), std::move(rt[k])));
-      auto fromPivot = [&](Vector3Exprs p) {
+      auto pivotOf = [&] { // ct + crp + crt
+        Vector3Exprs pivot = readVector(in, "constraintTranslate");
+        Vector3Exprs rp = readVector(in, "constraintRotatePivot"), rt = readVector(in, "constraintRotateTranslate");
         for (int k = 0; k < 3; ++k)
-          p[k] = A.atom(A.sub(std::move(p[k]), clone(*pivot[k])));
+          pivot[k] = A.atom(A.add(A.add(std::move(pivot[k]), std::move(rp[k])), std::move(rt[k])));
+        return pivot;
+      };
+      auto fromPivot = [&](Vector3Exprs p, const Vector3Exprs &from) {
+        for (int k = 0; k < 3; ++k)
+          p[k] = A.atom(A.sub(std::move(p[k]), clone(*from[k])));
         return p;
       };
-      Vector3Exprs d = fromPivot(transformed(A, weightedMean(in, A, t, [&](size_t n) {
-        const unsigned i = t.index[n];
-        return transformed(A, targetPivotLocal(in, A, i), readMatrix(in, targetKey(i, "targetParentMatrix")), true);
-      }), cpim, true));
+      // d, a stage of its own: the choice below reads each of its elements
+      // three times (|d|^2 and the value), and each is a product of the
+      // targets' matrices (the bytecode is a tree: 1,081 bytes per output).
+      Vector3Exprs d = vectorOf(in, in.staged("aimDirection", [&] { // reads its inputs itself
+        return toVector(fromPivot(transformed(A, weightedMean(in, A, t, [&](size_t n) {
+          const unsigned i = t.index[n];
+          return transformed(A, targetPivotLocal(in, A, i), readMatrix(in, targetKey(i, "targetParentMatrix")), true);
+        }), readMatrix(in, "constraintParentInverseMatrix"), true), pivotOf()));
+      }));
       ExprPtr atPivot = A.atom(binary(ast::BinaryOp::Lt, A.dot3(d.data(), d.data()), A.number(kShortSquared)));
       std::vector<ExprPtr> v = toVector(chosen(A, atPivot, readVector(in, "aimVector"), d));
       if (up == 4)
         return v; // no up direction
+      MatrixExprs cpim = readMatrix(in, "constraintParentInverseMatrix");
+      Vector3Exprs pivot = pivotOf();
       MatrixExprs upMatrix = readMatrix(in, "worldUpMatrix");
       Vector3Exprs origin{clone(*upMatrix[12]), clone(*upMatrix[13]), clone(*upMatrix[14])};
-      Vector3Exprs w = up == 1   ? fromPivot(transformed(A, origin, cpim, true))
+      Vector3Exprs w = up == 1   ? fromPivot(transformed(A, origin, cpim, true), pivot)
                        : up == 0 ? transformed(A, sceneAxis, cpim, false)
                                  : transformed(A, up == 2 ? transformed(A, readVector(in, "worldUpVector"), upMatrix, false)
                                                           : readVector(in, "worldUpVector"),
