@@ -10,7 +10,11 @@
 //                                table per expression)
 //   any other op              -> its row's BYTE (madd 0x04, cmplt 0x43, ...)
 // Constants are deduplicated by bits and numbered by first appearance in the
-// walk, as on the slides. Shared SSA values are written once per use: the
+// walk, as on the slides. A record lists only the inputs its tree reads, in
+// the function's order (so an expression that reads all of its inputs, as
+// the slides' do, keeps their numbers): each of a stage's sixteen matrix
+// outputs reads a few of its inputs, and listing all of them cost a varint
+// each and wide leaves for the high numbers. Shared SSA values are written once per use: the
 // bytecode is a tree. Size and depth are measured in one pass over the body
 // (which is in dependency order) before the walk, so a huge unfolded DAG or a
 // deep chain is refused without recursing into it; the finished code is then
@@ -44,7 +48,9 @@ bool fusesIntoSelect(const ir::Function &f, ir::ValueId v) {
 
 class Encoder {
 public:
-  Encoder(const ir::Function &f, EncodedExpression &out) : f_(f), out_(out) {}
+  /// `local` renumbers the function's inputs (empty: the function's numbers).
+  Encoder(const ir::Function &f, EncodedExpression &out, std::vector<unsigned> local)
+      : f_(f), out_(out), local_(std::move(local)) {}
 
   bool leaf(uint8_t kind, uint8_t wideKind, unsigned index, const char *what) {
     if (index >= format::kMaxLeafIndex) {
@@ -75,7 +81,8 @@ public:
       return leaf(format::kKindConstant, format::kKindWideConstant, k, "constant");
     }
     case ir::Op::Input:
-      return leaf(format::kKindInput, format::kKindWideInput, in.index, "input");
+      return leaf(format::kKindInput, format::kKindWideInput,
+                  in.index < local_.size() ? local_[in.index] : in.index, "input");
     case ir::Op::Select: {
       const ir::ValueId cond = in.operands[0];
       if (fusesIntoSelect(f_, cond)) {
@@ -137,6 +144,7 @@ private:
   EncodedExpression &out_;
   std::vector<uint32_t> constantBits_;
   std::unordered_map<uint32_t, unsigned> tableStart_; ///< table -> its first .c index
+  std::vector<unsigned> local_; ///< function input -> its .i index
 };
 
 /// Node counts are added up to this and no further: anything above it is
@@ -147,33 +155,53 @@ constexpr uint64_t kSaturate = kMaxCountedNodes + 1;
 
 } // namespace
 
-/// The distinct constants (by bits) of the tree below `root`: the size of
-/// its constant table. A walk of the DAG below the root, each value once, so
-/// it costs no more than the code the output's encoding will write. The
+/// Visits each value of the DAG below `root` (the root too) once. The
 /// scratch lives in the encoder: a visit stamp per value (a new stamp per
-/// call, so nothing is cleared) and the bits found, sorted at the end; no
-/// hash set is built per output.
-size_t FunctionEncoder::distinctConstants(ir::ValueId root) {
+/// walk, so nothing is cleared); no hash set is built per output.
+template <typename Visit> void FunctionEncoder::walkBelow(ir::ValueId root, Visit visit) {
   if (visited_.size() != f_.body.size())
     visited_.assign(f_.body.size(), 0);
   const uint32_t stamp = ++stamp_;
   work_.assign(1, root);
   visited_[root] = stamp;
-  constantBits_.clear();
   while (!work_.empty()) {
     const ir::Instr &in = f_.at(work_.back());
     work_.pop_back();
-    if (in.op == ir::Op::Const)
-      constantBits_.push_back(std::bit_cast<uint32_t>(in.imm));
+    visit(in);
     for (ir::ValueId o : in.operands)
       if (visited_[o] != stamp) {
         visited_[o] = stamp;
         work_.push_back(o);
       }
   }
+}
+
+/// The distinct constants (by bits) of the tree below `root`: the size of
+/// its constant table. A walk of the DAG, each value once, so it costs no
+/// more than the code the output's encoding will write.
+size_t FunctionEncoder::distinctConstants(ir::ValueId root) {
+  constantBits_.clear();
+  walkBelow(root, [&](const ir::Instr &in) {
+    if (in.op == ir::Op::Const)
+      constantBits_.push_back(std::bit_cast<uint32_t>(in.imm));
+  });
   std::sort(constantBits_.begin(), constantBits_.end());
   return static_cast<size_t>(std::unique(constantBits_.begin(), constantBits_.end()) -
                              constantBits_.begin());
+}
+
+/// The function inputs the tree below `root` reads, in the function's order.
+std::vector<unsigned> FunctionEncoder::readInputs(ir::ValueId root) {
+  std::vector<bool> read(f_.inputs.size(), false);
+  walkBelow(root, [&](const ir::Instr &in) {
+    if (in.op == ir::Op::Input && in.index < read.size())
+      read[in.index] = true;
+  });
+  std::vector<unsigned> inputs;
+  for (unsigned n = 0; n < read.size(); ++n)
+    if (read[n])
+      inputs.push_back(n);
+  return inputs;
 }
 
 /// Checks the IR the walk relies on and measures each value's tree as the
@@ -274,10 +302,20 @@ bool FunctionEncoder::encode(unsigned outputIndex, EncodedExpression &out, std::
   }
   out.outputPlug = o.plug;
   out.init = o.init;
-  for (const ir::InputDecl &in : f.inputs)
-    out.inputPlugs.push_back(in.plug);
+  std::vector<unsigned> local;
+  if (numbering_ == InputNumbering::Read) {
+    out.inputIndices = readInputs(o.value);
+    local.assign(f.inputs.size(), 0);
+    for (unsigned n = 0; n < out.inputIndices.size(); ++n)
+      local[out.inputIndices[n]] = n;
+  } else {
+    for (unsigned n = 0; n < f.inputs.size(); ++n)
+      out.inputIndices.push_back(n);
+  }
+  for (unsigned n : out.inputIndices)
+    out.inputPlugs.push_back(f.inputs[n].plug);
   out.code.reserve(size_t(nodes));
-  Encoder enc(f, out);
+  Encoder enc(f, out, std::move(local));
   if (!enc.emit(o.value)) {
     error = where() + ": " + enc.error_;
     out = EncodedExpression();
