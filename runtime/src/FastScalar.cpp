@@ -24,6 +24,12 @@ void FastProgram::initializeFrame(std::span<float> frame) const {
     frame[initPlugs_[i]] = initValues_[i];
 }
 
+#if defined(__GNUC__)
+#define RIGC_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define RIGC_ALWAYS_INLINE inline
+#endif
+
 namespace {
 
 inline float affine(const FastProgram::Chain &chain, const uint32_t *terms, const float *f) {
@@ -35,31 +41,37 @@ inline float affine(const FastProgram::Chain &chain, const uint32_t *terms, cons
   return acc;
 }
 
-/// One group: `count` records of (output, [start], x1, k1, ..., xN, kN).
-template <unsigned N, bool Start>
-inline void affineGroup(const uint32_t *record, uint32_t count, float *f) {
-  constexpr unsigned kStride = 1 + (Start ? 1 : 0) + 2 * N;
-  for (uint32_t r = 0; r < count; ++r, record += kStride) {
-    const uint32_t *term = record + 1 + (Start ? 1 : 0);
-    float acc = Start ? sem::madd(f[term[0]], f[term[1]], f[record[1]]) : sem::mul(f[term[0]], f[term[1]]);
-    for (unsigned i = 1; i < N; ++i)
-      acc = sem::madd(f[term[2 * i]], f[term[2 * i + 1]], acc);
-    f[record[0]] = acc;
-  }
+/// One record of a group, (output, [start], x1, k1, ..., xN, kN); with
+/// `Constant` every k and the start are the constants' float bits.
+template <unsigned N, bool Start, bool Constant>
+RIGC_ALWAYS_INLINE void affineRecord(const uint32_t *record, float *f) {
+  auto coefficient = [f](uint32_t k) { return Constant ? std::bit_cast<float>(k) : f[k]; };
+  const uint32_t *term = record + 1 + (Start ? 1 : 0);
+  float acc = Start ? sem::madd(f[term[0]], coefficient(term[1]), coefficient(record[1]))
+                    : sem::mul(f[term[0]], coefficient(term[1]));
+  for (unsigned i = 1; i < N; ++i)
+    acc = sem::madd(f[term[2 * i]], coefficient(term[2 * i + 1]), acc);
+  f[record[0]] = acc;
 }
 
-/// The same with the constants' values in the records (a constant group).
-template <unsigned N, bool Start>
-inline void constantAffineGroup(const uint32_t *record, uint32_t count, float *f) {
+/// One group: `count` records, four per iteration (the loop's own
+/// instructions were a fifth of a record's), then the two and the one left.
+template <unsigned N, bool Start, bool Constant>
+RIGC_ALWAYS_INLINE void affineGroup(const uint32_t *record, uint32_t count, float *f) {
   constexpr unsigned kStride = 1 + (Start ? 1 : 0) + 2 * N;
-  for (uint32_t r = 0; r < count; ++r, record += kStride) {
-    const uint32_t *term = record + 1 + (Start ? 1 : 0);
-    float acc = Start ? sem::madd(f[term[0]], std::bit_cast<float>(term[1]), std::bit_cast<float>(record[1]))
-                      : sem::mul(f[term[0]], std::bit_cast<float>(term[1]));
-    for (unsigned i = 1; i < N; ++i)
-      acc = sem::madd(f[term[2 * i]], std::bit_cast<float>(term[2 * i + 1]), acc);
-    f[record[0]] = acc;
+  for (uint32_t quads = count >> 2; quads > 0; --quads, record += 4 * kStride) {
+    affineRecord<N, Start, Constant>(record, f);
+    affineRecord<N, Start, Constant>(record + kStride, f);
+    affineRecord<N, Start, Constant>(record + 2 * kStride, f);
+    affineRecord<N, Start, Constant>(record + 3 * kStride, f);
   }
+  if (count & 2u) {
+    affineRecord<N, Start, Constant>(record, f);
+    affineRecord<N, Start, Constant>(record + kStride, f);
+    record += 2 * kStride;
+  }
+  if (count & 1u)
+    affineRecord<N, Start, Constant>(record, f);
 }
 
 /// A group of compare-and-selects of one comparison: records of (output,
@@ -153,10 +165,7 @@ void FastProgram::evaluate(std::span<float> frame) const {
     }
 #define RIGC_GROUP_CASE(LABEL, N, START, CONSTANT)                                              \
     RIGC_CASE(LABEL) {                                                                         \
-      if (CONSTANT)                                                                            \
-        constantAffineGroup<N, START>(groups + ip->group.firstRecord, ip->group.records, f);   \
-      else                                                                                     \
-        affineGroup<N, START>(groups + ip->group.firstRecord, ip->group.records, f);           \
+      affineGroup<N, START, CONSTANT>(groups + ip->group.firstRecord, ip->group.records, f);   \
       RIGC_NEXT();                                                                             \
     }
     RIGC_GROUP_CASE(G1, 1, false, false) RIGC_GROUP_CASE(G1C, 1, false, true)
