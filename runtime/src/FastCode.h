@@ -46,6 +46,14 @@ enum Opcode : uint8_t {
   OpGroupFirst = OpG1,
   OpGroupLast = OpG4SC,
   OpSelGroup, ///< a group of compare-and-selects: `selects`
+  OpSelArms,  ///< a group of compare-and-selects of affine arms: `arms`
+  // The scalar code's SelArms groups, one opcode per term count and
+  // comparison (the schedule makes < and <= > and >=): OpSelArmsFirst +
+  // (terms - 1) * 4 + selectArmsComparison(compare).
+  OpSA1Eq, OpSA1Ne, OpSA1Gt, OpSA1Ge, OpSA2Eq, OpSA2Ne, OpSA2Gt, OpSA2Ge,
+  OpSA3Eq, OpSA3Ne, OpSA3Gt, OpSA3Ge, OpSA4Eq, OpSA4Ne, OpSA4Gt, OpSA4Ge,
+  OpSelArmsFirst = OpSA1Eq,
+  OpSelArmsLast = OpSA4Ge, // (the next opcode follows it)
   OpHalt,   ///< end of the code
   kOpcodeCount
 };
@@ -100,6 +108,11 @@ inline unsigned sourceCount(uint8_t op) {
   }
 }
 
+/// A SelArms group's comparison (OpSelEq, OpSelNe, OpSelGt, OpSelGe) as 0..3.
+inline unsigned selectArmsComparison(uint32_t compare) {
+  return compare == OpSelEq ? 0 : compare == OpSelNe ? 1 : compare == OpSelGt ? 2 : 3;
+}
+
 /// The rig's expressions as tagged instructions, before scheduling.
 struct Translation {
   std::vector<std::vector<Instruction>> expressions; ///< per expression, file order
@@ -125,8 +138,10 @@ struct Schedule {
 std::vector<uint32_t> dependencyLevels(const Program &program);
 
 /// FastSchedule.cpp: the translation's code in levels, grouped, hoisting at
-/// most `hoistLimit` temporaries per chunk of a level. Appends renamed copies
-/// of chains' terms to `t.terms`.
-Schedule schedule(Translation &t, const std::vector<uint32_t> &level, uint32_t hoistLimit);
+/// most `hoistLimit` temporaries per chunk of a level, and with `selectArms`
+/// making compare-and-selects of two affine arms SelArms groups (the scalar
+/// code). Appends renamed copies of chains' terms to `t.terms`.
+Schedule schedule(Translation &t, const std::vector<uint32_t> &level, uint32_t hoistLimit,
+                  bool selectArms);
 
 } // namespace rigc::fast

@@ -90,6 +90,30 @@ void resolveGroup(const FastProgram::AffineGroup &g, std::vector<uint32_t> &grou
   }
 }
 
+/// A SelArms group's records: the arms' starts and k slots hold the
+/// constants' bits, an arm without a start -0.0's (x*k + -0 is x*k, bit for
+/// bit, in the default rounding).
+template <class Operand>
+void resolveArms(const FastProgram::ArmsGroup &g, std::vector<uint32_t> &groups,
+                 const std::vector<float> &constants, const Operand &operand) {
+  auto constant = [&](uint32_t &x) {
+    x = std::bit_cast<uint32_t>(x == kNoStart ? -0.0f : constants[x & ~kTagMask]);
+  };
+  const unsigned arm = 1 + 2 * g.terms;
+  uint32_t *record = &groups[g.firstRecord];
+  for (uint32_t r = 0; r < g.records; ++r, record += 3 + 2 * arm) {
+    for (unsigned i = 0; i < 3; ++i)
+      operand(record[i]);
+    for (uint32_t *a : {record + 3, record + 3 + arm}) {
+      constant(a[0]);
+      for (unsigned k = 0; k < g.terms; ++k) {
+        operand(a[1 + 2 * k]);
+        constant(a[2 + 2 * k]);
+      }
+    }
+  }
+}
+
 /// Every operand of a schedule (the chains' terms are resolved separately).
 template <class Operand>
 void resolveSchedule(Schedule &sched, const std::vector<float> &constants, const Operand &operand) {
@@ -97,6 +121,7 @@ void resolveSchedule(Schedule &sched, const std::vector<float> &constants, const
     switch (insn.op) {
     case OpHalt: break;
     case OpGroup: resolveGroup(insn.group, sched.groups, constants, operand); break;
+    case OpSelArms: resolveArms(insn.arms, sched.groups, constants, operand); break;
     case OpSelGroup: {
       uint32_t *record = &sched.groups[insn.selects.firstRecord];
       for (uint32_t r = 0; r < 5 * insn.selects.records; ++r)
@@ -115,12 +140,16 @@ void resolveSchedule(Schedule &sched, const std::vector<float> &constants, const
   }
 }
 
-/// The scalar code's group opcodes name their form (OpGroupFirst + index).
+/// The scalar code's group opcodes name their form (OpGroupFirst + index,
+/// OpSelArmsFirst + (terms - 1) * 4 + comparison).
 void specializeGroups(std::vector<Instruction> &code) {
   for (Instruction &insn : code)
     if (insn.op == OpGroup)
       insn.op = static_cast<uint8_t>(OpGroupFirst + (insn.group.terms - 1) * 4 + insn.group.hasStart * 2 +
                                      insn.group.constant);
+    else if (insn.op == OpSelArms)
+      insn.op = static_cast<uint8_t>(OpSelArmsFirst + (insn.arms.terms - 1) * 4 +
+                                     selectArmsComparison(insn.arms.compare));
 }
 
 } // namespace
@@ -133,8 +162,8 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
     initValues_.push_back(view.init);
   }
   const std::vector<uint32_t> level = dependencyLevels(program);
-  Schedule scalar = schedule(t, level, ~0u);
-  Schedule batch = schedule(t, level, kBatchHoistLimit);
+  Schedule scalar = schedule(t, level, ~0u, /*selectArms=*/true);
+  Schedule batch = schedule(t, level, kBatchHoistLimit, /*selectArms=*/false);
   groupedExpressions_ = scalar.groupedExpressions;
   constants_ = std::move(t.constants);
   tables_ = std::move(t.tables);

@@ -91,6 +91,23 @@ void selectGroup(const FastProgram::SelectGroup &g, const uint32_t *groups, floa
   }
 }
 
+/// A SelArms group of one comparison: records of (output, lhs, rhs, then
+/// arm, else arm), an arm (start, x1, k1, ..., xN, kN) of constants' bits.
+/// The arm is picked by an offset, not a branch, and only its terms run: the
+/// select's value, as the VMs' lazy select computes it.
+template <unsigned N, float (*Compare)(float, float)>
+RIGC_ALWAYS_INLINE void armsGroup(const uint32_t *record, uint32_t count, float *f) {
+  constexpr unsigned kArm = 1 + 2 * N;
+  for (uint32_t r = 0; r < count; ++r, record += 3 + 2 * kArm) {
+    const bool taken = sem::truthy(Compare(f[record[1]], f[record[2]]));
+    const uint32_t *arm = record + 3 + (taken ? 0 : kArm);
+    float acc = sem::madd(f[arm[1]], std::bit_cast<float>(arm[2]), std::bit_cast<float>(arm[0]));
+    for (unsigned i = 1; i < N; ++i)
+      acc = sem::madd(f[arm[1 + 2 * i]], std::bit_cast<float>(arm[2 + 2 * i]), acc);
+    f[record[0]] = acc;
+  }
+}
+
 } // namespace
 
 #if defined(__GNUC__)
@@ -117,7 +134,11 @@ void FastProgram::evaluate(std::span<float> frame) const {
       &&do_Move, &&do_Affine, &&do_Halt,
       &&do_G1, &&do_G1C, &&do_G1S, &&do_G1SC, &&do_G2, &&do_G2C, &&do_G2S, &&do_G2SC,
       &&do_G3, &&do_G3C, &&do_G3S, &&do_G3SC, &&do_G4, &&do_G4C, &&do_G4S, &&do_G4SC,
-      &&do_SelGroup, &&do_Halt};
+      // OpSelArms, like OpGroup, is always specialized (OpSelArmsFirst + terms - 1).
+      &&do_SelGroup, &&do_Halt,
+      &&do_SA1Eq, &&do_SA1Ne, &&do_SA1Gt, &&do_SA1Ge, &&do_SA2Eq, &&do_SA2Ne, &&do_SA2Gt, &&do_SA2Ge,
+      &&do_SA3Eq, &&do_SA3Ne, &&do_SA3Gt, &&do_SA3Ge, &&do_SA4Eq, &&do_SA4Ne, &&do_SA4Gt, &&do_SA4Ge,
+      &&do_Halt};
 #define RIGC_CASE(NAME) do_##NAME:
 #define RIGC_NEXT() goto *labels[(++ip)->op]
   goto *labels[ip->op];
@@ -181,6 +202,17 @@ void FastProgram::evaluate(std::span<float> frame) const {
       selectGroup(ip->selects, groups, f);
       RIGC_NEXT();
     }
+#define RIGC_ARMS_CASE(N, SHORT, SEM)                                                           \
+    RIGC_CASE(SA##N##SHORT) {                                                                  \
+      armsGroup<N, sem::SEM>(groups + ip->arms.firstRecord, ip->arms.records, f);              \
+      RIGC_NEXT();                                                                             \
+    }
+#define RIGC_ARMS_CASES(N)                                                                      \
+    RIGC_ARMS_CASE(N, Eq, cmpeq) RIGC_ARMS_CASE(N, Ne, cmpne)                                  \
+    RIGC_ARMS_CASE(N, Gt, cmpgt) RIGC_ARMS_CASE(N, Ge, cmpgte)
+    RIGC_ARMS_CASES(1) RIGC_ARMS_CASES(2) RIGC_ARMS_CASES(3) RIGC_ARMS_CASES(4)
+#undef RIGC_ARMS_CASES
+#undef RIGC_ARMS_CASE
     RIGC_CASE(Halt) { return; }
 #if !RIGC_COMPUTED_GOTO
     default: return;

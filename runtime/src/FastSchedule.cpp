@@ -8,6 +8,8 @@
 // read only channels and constants (the arms of a select) are hoisted into
 // the level's groups, writing temporaries of their own; an expression left
 // with a single compare-and-select joins a group of those. The scalar code
+// first takes a compare-and-select of two affine arms of one term count whole
+// into a SelArms group, which evaluates only the chosen arm. The scalar code
 // hoists a whole level at once (its temporaries are in the caller's frame);
 // the batch code's temporaries live in a fixed array on the stack, so it ends
 // a chunk of the level (flush) before `hoistLimit` would be passed.
@@ -94,7 +96,8 @@ private:
 
 class Scheduler {
 public:
-  Scheduler(std::vector<uint32_t> &terms, uint32_t hoistLimit) : terms_(terms), hoistLimit_(hoistLimit) {}
+  Scheduler(std::vector<uint32_t> &terms, uint32_t hoistLimit, bool selectArms)
+      : terms_(terms), hoistLimit_(hoistLimit), selectArms_(selectArms) {}
 
   /// Schedules one expression of the current level.
   void add(const std::vector<Instruction> &code) {
@@ -103,6 +106,8 @@ public:
       ++out_.groupedExpressions;
       return;
     }
+    if (selectArms_ && addSelectArms(code))
+      return;
     if (hoistedInChunk_ + code.size() > hoistLimit_)
       flush();
     std::vector<Instruction> kept = hoist(code);
@@ -123,6 +128,11 @@ public:
       emitSelectGroup(op, selects_[op]);
       selects_[op].clear();
     }
+    for (unsigned n = 1; n <= kMaxGroupTerms; ++n)
+      for (unsigned op = 0; op < kOpcodeCount; ++op) {
+        emitArmsGroup(op, n, arms_[n - 1][op]);
+        arms_[n - 1][op].clear();
+      }
     for (const Instruction &insn : rest_) {
       if (groupTerms(insn) > 0)
         emitGroup(keyOf(insn), {insn});
@@ -144,6 +154,34 @@ private:
   GroupKey keyOf(const Instruction &i) const {
     return GroupKey{groupTerms(i), startOf(i) != kNoStart ? 1u : 0u,
                     constantCoefficients(i, terms_) ? 1u : 0u};
+  }
+
+  /// An expression that is a compare-and-select of two affine arms of one
+  /// term count, with constant coefficients, comparing channels or
+  /// constants: (then arm, else arm, select) in either order. Taken into the
+  /// level's SelArms group of its comparison and term count.
+  bool addSelectArms(const std::vector<Instruction> &code) {
+    if (code.size() != 3 || !isCompareSelect(code[2].op))
+      return false;
+    const Instruction &sel = code[2];
+    const unsigned n = groupTerms(code[0]);
+    if (n == 0 || groupTerms(code[1]) != n || ((sel.src[0] | sel.src[1]) & kTempTag))
+      return false;
+    for (unsigned a = 0; a < 2; ++a)
+      if (!constantCoefficients(code[a], terms_) || (code[a].dst & kTempTag) == 0)
+        return false;
+    const bool inOrder = sel.src[2] == code[0].dst && sel.src[3] == code[1].dst;
+    const bool swapped = sel.src[2] == code[1].dst && sel.src[3] == code[0].dst;
+    if (code[0].dst == code[1].dst || (!inOrder && !swapped))
+      return false;
+    // a < b is b > a and a <= b is b >= a, NaN included: fewer groups.
+    Instruction normal = sel;
+    if (sel.op == OpSelLt || sel.op == OpSelLe) {
+      normal.op = sel.op == OpSelLt ? OpSelGt : OpSelGe;
+      std::swap(normal.src[0], normal.src[1]);
+    }
+    arms_[n - 1][normal.op].push_back({normal, code[inOrder ? 0 : 1], code[inOrder ? 1 : 0]});
+    return true;
   }
 
   /// Renames the expression's temporaries and moves its hoistable
@@ -230,8 +268,31 @@ private:
     out_.code.push_back(group);
   }
 
+  /// A SelArms record's record: (output, lhs, rhs, then arm, else arm), an
+  /// arm (start or kNoStart, x1, k1, ..., xN, kN).
+  void emitArmsGroup(unsigned op, unsigned n, const std::vector<std::array<Instruction, 3>> &members) {
+    if (members.empty())
+      return;
+    Instruction group{};
+    group.op = OpSelArms;
+    group.arms = FastProgram::ArmsGroup{op, n, static_cast<uint32_t>(out_.groups.size()),
+                                        static_cast<uint32_t>(members.size())};
+    for (const auto &[sel, then, otherwise] : members) {
+      out_.groups.insert(out_.groups.end(), {sel.dst, sel.src[0], sel.src[1]});
+      for (const Instruction *arm : {&then, &otherwise}) {
+        out_.groups.push_back(startOf(*arm));
+        const uint32_t *pairs = termPairs(*arm, terms_);
+        out_.groups.insert(out_.groups.end(), pairs, pairs + 2 * n);
+      }
+    }
+    out_.code.push_back(group);
+  }
+
   std::vector<uint32_t> &terms_;
   const uint32_t hoistLimit_;
+  const bool selectArms_;
+  /// (select, then arm, else arm) by term count and comparison.
+  std::vector<std::array<Instruction, 3>> arms_[kMaxGroupTerms][kOpcodeCount];
   Schedule out_;
   std::vector<Instruction> members_[kGroupKinds];
   std::vector<Instruction> selects_[kOpcodeCount];
@@ -256,8 +317,9 @@ std::vector<uint32_t> dependencyLevels(const Program &program) {
   return level;
 }
 
-Schedule schedule(Translation &t, const std::vector<uint32_t> &level, uint32_t hoistLimit) {
-  Scheduler s(t.terms, hoistLimit);
+Schedule schedule(Translation &t, const std::vector<uint32_t> &level, uint32_t hoistLimit,
+                  bool selectArms) {
+  Scheduler s(t.terms, hoistLimit, selectArms);
   const uint32_t count = static_cast<uint32_t>(level.size());
   const uint32_t maxLevel = count > 0 ? *std::max_element(level.begin(), level.end()) : 0;
   for (uint32_t l = 0; l <= maxLevel && count > 0; ++l) {

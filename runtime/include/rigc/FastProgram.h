@@ -19,7 +19,9 @@
 //
 // Pure-affine expressions (one chain of up to 4 terms) are evaluated in
 // groups: a tight loop per dependency level and term count instead of one
-// dispatch each (see runtime/src/FastProgram.cpp).
+// dispatch each (see runtime/src/FastProgram.cpp); a compare-and-select of two
+// such chains of one term count is one record of a select-arms group, which
+// evaluates the chosen arm only.
 //
 // Batch: the same code runs on a block of W characters sharing the rig, laid
 // out lane-interleaved ("AoSoA"): channel p of character l of the block lives
@@ -107,6 +109,15 @@ public:
   struct SelectGroup {
     uint32_t compare, firstRecord, records;
   };
+  /// A group of compare-and-selects of one comparison whose arms are affine
+  /// chains of `terms` terms with constant coefficients (op SelArms; the
+  /// scalar code's SA1..SA4): `records` records of groups_ from
+  /// `firstRecord`, each (output, lhs, rhs, then arm, else arm), an arm
+  /// (start, x1, k1, ..., xN, kN) with the start and every k a constant's
+  /// float bits (-0.0 for an arm without a start). Only the chosen arm runs.
+  struct ArmsGroup {
+    uint32_t compare, terms, firstRecord, records;
+  };
   /// One instruction: its op (an Opcode of runtime/src/FastCode.h) says which
   /// payload it has. An operation: dst = op(src[0], src[1], ...), operands
   /// frame indices; the others write their own outputs (dst unused by groups).
@@ -119,6 +130,7 @@ public:
       Chain chain;
       AffineGroup group;
       SelectGroup selects;
+      ArmsGroup arms;
     };
   };
   /// Affine chains dispatched on their own, group instructions, and the

@@ -279,6 +279,28 @@ TEST(FastProgram, LongChainsAndSelectsStayInstructions) {
     checkRig(p, rng, "long chains, round " + std::to_string(round));
 }
 
+TEST(FastProgram, SelectsOfAffineArmsRunOnlyTheChosenArm) {
+  // Each select's arms are affine chains of one term count with constant
+  // coefficients, so the scalar code keeps each expression whole in a SelArms
+  // group of its comparison and term count, evaluating only the chosen arm:
+  // e0 and e1 (2 terms; e1's < is its operands swapped under >, and its then
+  // arm has no start, so -0.0 stands in), e2 (1 term, a mul against a madd;
+  // <= becomes >=). No affine groups: two SelArms groups, e0+e1 and e2, and
+  // the halt. NaN and the infinities among the inputs reach the comparisons.
+  std::mt19937_64 rng(9);
+  ir::Module rig = rigFromSources(
+      {"if (.I[0] > 10) .O[0] = .I[0]/4 + .I[1]/8 - 2; else .O[0] = .I[1]/2 + .I[2]*3 + 1;",
+       "if (.I[0] < .I[1]) .O[0] = .I[0]*2 + .I[1]*4; else .O[0] = .I[2]*0.25 + .I[0]*8 + 5;",
+       "if (.I[1] <= 0) .O[0] = .I[2]*3; else .O[0] = .I[0]*-5 + 7;"},
+      rng, /*exactInputs=*/true);
+  Program p = optimizeAndLoad(rig, 2);
+  const FastProgram fast(p);
+  EXPECT_EQ(fast.groupCount(), 0u);
+  EXPECT_EQ(fast.instructionCount(), 3u);
+  for (int round = 0; round < 50; ++round)
+    checkRig(p, rng, "select arms, round " + std::to_string(round));
+}
+
 TEST(FastProgram, GroupsRespectDependencies) {
   // e1 reads e0's output and e2 reads e1's: three levels, so three groups in
   // order. Were they one group in file order, or e1 ran before e0, e1 would
