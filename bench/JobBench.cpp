@@ -17,10 +17,12 @@
 //                             results are checked first to be the Maya
 //                             convention's, converted, bit for bit
 //   BM_Job_World              the same on examples/world/world.ma's character
-//                             (16 joints, the arm's 4 animated; 12 helpers
-//                             driven by constraints, decomposeMatrix and
-//                             multMatrix, which the rig computes from world
-//                             matrices it composes from the arm's channels)
+//                             (the arm's 4 joints animated; every other joint
+//                             a helper driven by a constraint or the matrix
+//                             and utility nodes, which the rig computes from
+//                             world matrices it composes from the arm's
+//                             channels; the joints and animated counters say
+//                             how many)
 //   BM_Job_WorldJointsOnly    the same scene's skeleton without any of those
 //                             nodes (bench/joints_only_scene.py): the same 4
 //                             animated joints, no rig, the helpers at bind.
@@ -217,9 +219,9 @@ JobWorkload &jobWorkload() {
   return w;
 }
 
-/// examples/world/world.ma as `rigc character` builds it: 16 joints, the
-/// arm's 4 animated, 12 helpers driven by constraints and matrix nodes (the
-/// rig computes world matrices and decompositions); its outputs must move.
+/// examples/world/world.ma as `rigc character` builds it: the arm's 4 joints
+/// animated, the other joints helpers driven by constraints and matrix nodes
+/// (the rig computes world matrices and decompositions); its outputs must move.
 JobWorkload &worldWorkload() {
   static JobWorkload w = [] {
     JobWorkload w = loadWorkload(RIGC_JOB_WORLD_RIGC);
@@ -312,6 +314,7 @@ void BM_Job_SingleThread(benchmark::State &state, bool skin, JobWorkload &(*work
   if (!ok)
     state.SkipWithError("a job failed");
   state.counters["joints"] = c.jointCount();
+  state.counters["animated"] = c.animatedCount();
   state.counters["expressions"] = c.program().expressionCount();
   state.counters["allocs/iter"] =
       benchmark::Counter(static_cast<double>(allocs), benchmark::Counter::kAvgIterations);

@@ -83,7 +83,7 @@ BATCH_JOB_ROWS = [
 
 # The world scene's job and its skeleton alone (bench/JobBench.cpp says what each holds).
 WORLD_JOB_ROWS = [
-    ("BM_Job_World", "with its constraints and matrix nodes (12 helpers driven), scalar job"),
+    ("BM_Job_World", "with its constraints and matrix nodes, scalar job"),
     ("BM_Job_WorldJointsOnly", "its skeleton alone (no node, helpers at bind), scalar job"),
     ("BM_Job_WorldBatch/4", "with its nodes, batch job, 4 per step"),
     ("BM_Job_WorldJointsOnlyBatch/4", "its skeleton alone, batch job, 4 per step"),
@@ -219,7 +219,11 @@ def main():
     # --- world-space nodes --------------------------------------------------------------------
     world_rows = [(label, e) for label, e in ((label, get(name)) for name, label in WORLD_JOB_ROWS) if e]
     if world_rows:
-        w("#### The job with and without world-space nodes (examples/world/world.ma, 16 joints, 4 animated)")
+        world = get("BM_Job_World") or {}
+        joints, animated = world.get("joints"), world.get("animated")
+        shape = (f", {joints:.0f} joints, {animated:.0f} animated, {joints - animated:.0f} driven"
+                 if joints is not None and animated is not None else "")
+        w(f"#### The job with and without world-space nodes (examples/world/world.ma{shape})")
         w("")
         w("| measurement | time per character | allocations |")
         w("|---|---:|---:|")

@@ -507,13 +507,18 @@ connectAttr "elbow.ro" "h_parent_avg_parentConstraint1.tg[1].tro";
 connectAttr "elbow.jo" "h_parent_avg_parentConstraint1.tg[1].tjo";
 connectAttr "elbow.pm" "h_parent_avg_parentConstraint1.tg[1].tpm";
 connectAttr "h_parent_avg_parentConstraint1.w1" "h_parent_avg_parentConstraint1.tg[1].tw";
-// h_rest: a parentConstraint (Shortest) on the shoulder and the elbow whose two weights are
-// wrist.sx - 1 (plusMinusAverage): 1 in pose-bent.json, 0 in the extended frames, where the rest
-// position holds (.erp on; rst, rsrr as the command writes them, values of h_rest's channels).
-createNode plusMinusAverage -n "rest_weight";
+// h_rest: a parentConstraint (Shortest) on the shoulder and the elbow whose two weights are a
+// switch, 1 where wrist.sx > 1.5 (a condition node), else 0: 1 in pose-bent.json (the wrist
+// scaled by 2), 0 in the extended frames, where the rest position holds (.erp on; rst, rsrr as
+// the command writes them, values of h_rest's channels). A switch, as rigs drive weights, and
+// not wrist.sx - 1: a scale decomposed in float (the batch pose job) is 1 only within an ulp, and
+// the rest position is all or nothing at a weight sum of exactly 0.
+createNode condition -n "rest_weight";
 	setAttr ".op" 2;
-	setAttr ".i1[1]" 1;
-connectAttr "wrist.sx" "rest_weight.i1[0]";
+	setAttr ".st" 1.5;
+	setAttr ".ct" -type "float3" 1 1 1;
+	setAttr ".cf" -type "float3" 0 0 0;
+connectAttr "wrist.sx" "rest_weight.ft";
 createNode joint -n "h_rest" -p "root";
 createNode parentConstraint -n "h_rest_parentConstraint1" -p "h_rest";
 	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "shoulderW0" -dv 1 -min 0 -at "double";
@@ -523,8 +528,8 @@ createNode parentConstraint -n "h_rest_parentConstraint1" -p "h_rest";
 	setAttr ".erp" yes;
 	setAttr ".rst" -type "double3" 2 -3 1;
 	setAttr ".rsrr" -type "double3" 0 45 0;
-connectAttr "rest_weight.o1" "h_rest_parentConstraint1.w0";
-connectAttr "rest_weight.o1" "h_rest_parentConstraint1.w1";
+connectAttr "rest_weight.ocr" "h_rest_parentConstraint1.w0";
+connectAttr "rest_weight.ocr" "h_rest_parentConstraint1.w1";
 connectAttr "h_rest_parentConstraint1.ctx" "h_rest.tx";
 connectAttr "h_rest_parentConstraint1.cty" "h_rest.ty";
 connectAttr "h_rest_parentConstraint1.ctz" "h_rest.tz";

@@ -140,8 +140,8 @@ want["h_orient_avg"] = place(average([rot(W["shoulder"]), rot(W["wrist"])], [1, 
 P = mean([point([0, 2, 0], W["shoulder"]), point([1, 0, 0], W["elbow"])], [1, 3])
 want["h_parent_avg"] = place(average([mul(E(0, 0, 45), rot(W["shoulder"])), mul(E(30, 0, 0), rot(W["elbow"]))],
                                      [1, 3]), P)
-# h_rest: both weights are wrist.sx - 1 (the wrist's world scale: its parents' are 1).
-s = length(row(W["wrist"], 0)) - 1
+# h_rest: both weights are 1 where wrist.sx (its world scale: its parents' are 1) > 1.5, else 0.
+s = 1 if length(row(W["wrist"], 0)) > 1.5 else 0
 if s == 0:  # the rest position: h_rest's channels t (2, -3, 1), r (0, 45, 0) under root
     want["h_rest"] = mul(mul(Ry(45), T(2, -3, 1)), root)
 else:
