@@ -29,11 +29,14 @@ option(RIGC_FUZZ_COVERAGE "Instrument the fuzz targets for llvm-cov" OFF)
 if(RIGC_FUZZ_COVERAGE)
   list(APPEND RIGC_FUZZ_SANITIZERS -fprofile-instr-generate -fcoverage-mapping)
 endif()
-foreach(lib rigc_support rigc_ir rigc_frontend rigc_passes rigc_backend rigc_runtime rigc_tools)
+foreach(lib rigc_support rigc_ir rigc_frontend rigc_passes rigc_backend rigc_runtime rigc_tools
+        rigc_inspect)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${RIGC_FUZZ_SANITIZERS})
 endforeach()
-target_link_options(rigc PRIVATE -fsanitize=address,undefined
-                    $<$<BOOL:${RIGC_FUZZ_COVERAGE}>:-fprofile-instr-generate>)
+foreach(exe rigc rigc-inspect)
+  target_link_options(${exe} PRIVATE -fsanitize=address,undefined
+                      $<$<BOOL:${RIGC_FUZZ_COVERAGE}>:-fprofile-instr-generate>)
+endforeach()
 
 # rigc_add_fuzzer(<name> <libraries...>): fuzz/<name>.cpp -> executable <name>.
 function(rigc_add_fuzzer name)

@@ -19,6 +19,16 @@ void addEvalCommand(CLI::App &app, int &exitCode);    // tools/EvalCommand.cpp
 void addDisasmCommand(CLI::App &app, int &exitCode);  // tools/DisasmCommand.cpp
 void addPoseCommand(CLI::App &app, int &exitCode);    // tools/PoseCommand.cpp
 void addCharacterCommand(CLI::App &app, int &exitCode); // tools/CharacterCommand.cpp
-void addInspectCommand(CLI::App &app, int &exitCode);   // tools/InspectCommand.cpp
+// `rigc inspect` is two halves: rigc lists it and execs rigc-inspect with its
+// arguments (tools/InspectLauncher.cpp); rigc-inspect defines its options and
+// runs the server (tools/inspect/InspectCommand.cpp, tools/CMakeLists.txt).
+void addInspectLauncher(CLI::App &app, int &exitCode); // tools/InspectLauncher.cpp
+void addInspectCommand(CLI::App &app, int &exitCode);  // tools/inspect/InspectCommand.cpp
+
+/// The one line `rigc --help` shows for `rigc inspect`, and its own --help.
+inline constexpr const char *kInspectSummary =
+    "Serve a page on 127.0.0.1 that shows the rig (or character): every pass's IR and tree, the "
+    "bytecode, a slider per input and the outputs the runtime computes, recompiled when a file "
+    "changes";
 
 } // namespace rigc::tools

@@ -4,6 +4,7 @@
 #include "rigc/Format.h"
 #include "support/OutputFiles.h"
 #include "tools/Commands.h"
+#include "tools/InspectLauncher.h"
 
 #include <CLI/CLI.hpp>
 
@@ -31,9 +32,18 @@ int checkedExit(int exitCode) {
   return exitCode;
 }
 
+/// rigc's commands. `inspect` is the launcher: rigc-inspect defines its options.
+constexpr Command kRigcCommands[] = {{"compile", addCompileCommand},
+                                     {"opt", addOptCommand},
+                                     {"eval", addEvalCommand},
+                                     {"disasm", addDisasmCommand},
+                                     {"pose", addPoseCommand},
+                                     {"character", addCharacterCommand},
+                                     {"inspect", addInspectLauncher}};
+
 /// Parses and runs; CLI11's own outcomes (help, version, usage errors) are
 /// handled here, anything else propagates to runCommandLine's handler.
-int parseAndRun(const std::vector<std::string> &args) {
+int parseAndRun(const std::vector<std::string> &args, std::span<const Command> commands) {
   CLI::App app{"rigc: compiles Maya rig expressions into compact bytecode or C++ for a game "
                "engine's runtime"};
   app.require_subcommand(1);
@@ -41,25 +51,17 @@ int parseAndRun(const std::vector<std::string> &args) {
                                         "\nwrites .rigb bytecode format version " +
                                         std::to_string(format::kVersion));
   int exitCode = 0;
-  using AddCommand = void (*)(CLI::App &, int &);
-  const std::pair<const char *, AddCommand> commands[] = {{"compile", addCompileCommand},
-                                                          {"opt", addOptCommand},
-                                                          {"eval", addEvalCommand},
-                                                          {"disasm", addDisasmCommand},
-                                                          {"pose", addPoseCommand},
-                                                          {"character", addCharacterCommand},
-                                                          {"inspect", addInspectCommand}};
   // When the first argument names a command only that one is built: building
   // all seven takes about 0.3 ms (CLI11 checks each new option's names against
   // the others), most of an in-process run in the corruption test and the
   // whole-command fuzz target. Anything else (--help, --version, a typo)
   // gets the whole app, so its help and errors list every command.
-  const auto named = std::find_if(std::begin(commands), std::end(commands), [&](const auto &c) {
-    return args.size() > 1 && args[1] == c.first;
+  const auto named = std::find_if(commands.begin(), commands.end(), [&](const Command &c) {
+    return args.size() > 1 && args[1] == c.name;
   });
-  for (const auto &[name, add] : commands)
-    if (named == std::end(commands) || named->first == name)
-      add(app, exitCode);
+  for (const Command &c : commands)
+    if (named == commands.end() || named->name == c.name)
+      c.add(app, exitCode);
   std::vector<char *> argv;
   for (const std::string &arg : args)
     argv.push_back(const_cast<char *>(arg.c_str())); // CLI11 only reads them
@@ -125,8 +127,15 @@ int runReportingExceptions(const std::function<int()> &body) {
   return 1;
 }
 
+int runCommandLine(const std::vector<std::string> &args, std::span<const Command> commands) {
+  return runReportingExceptions([&] { return parseAndRun(args, commands); });
+}
+
 int runCommandLine(const std::vector<std::string> &args) {
-  return runReportingExceptions([&] { return parseAndRun(args); });
+  // rigc-inspect's arguments go to it as given: its CLI11 app parses them.
+  if (args.size() > 1 && args[1] == "inspect")
+    return runReportingExceptions([&] { return execInspectServer(args); });
+  return runCommandLine(args, kRigcCommands);
 }
 
 int runCommandLine(const std::vector<std::string> &args, std::ostream &out, std::ostream &err) {

@@ -15,10 +15,21 @@
 
 #include <functional>
 #include <iosfwd>
+#include <span>
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace rigc::tools {
+
+/// A subcommand's name and the function that adds it to the app (tools/Commands.h).
+struct Command {
+  const char *name;
+  void (*add)(CLI::App &app, int &exitCode);
+};
 
 /// Runs `body` and returns what it returns; an exception it lets out becomes
 /// `rigc: error: ...` on std::cerr and exit status 1 (std::bad_alloc: "out
@@ -34,6 +45,10 @@ unsigned long escapedExceptionCount();
 /// Runs `rigc args[1] args[2] ...` (args[0] is the program name) and returns
 /// its exit status. Output goes to std::cout, diagnostics to std::cerr.
 int runCommandLine(const std::vector<std::string> &args);
+
+/// runCommandLine with `commands` in place of rigc's: rigc-inspect's main()
+/// runs `rigc inspect ...` through it with the inspect command alone.
+int runCommandLine(const std::vector<std::string> &args, std::span<const Command> commands);
 
 /// The same with std::cout and std::cerr redirected to `out` and `err` for
 /// the call (restored afterwards, also on an exception). For in-process

@@ -9,7 +9,8 @@
 // a slider per input plug and the outputs (and a character's skeleton) the
 // runtime computes, recompiled when a file changes (tools/inspect/). Prints
 // `rigc inspect: serving http://127.0.0.1:PORT/` once listening, and serves
-// until SIGINT or SIGTERM, then exits 0.
+// until SIGINT or SIGTERM, then exits 0. Linked into rigc-inspect alone
+// (tools/rigc-inspect.cpp), which `rigc inspect` execs.
 //
 // Signals: SIGINT and SIGTERM are blocked in every thread (before any is
 // started) and this thread takes them with sigtimedwait, so no code runs in
@@ -123,10 +124,7 @@ int runInspect(InspectOptions &o) {
 
 void addInspectCommand(CLI::App &app, int &exitCode) {
   auto opts = std::make_shared<InspectOptions>();
-  CLI::App *cmd = app.add_subcommand(
-      "inspect", "Serve a page on 127.0.0.1 that shows the rig (or character): every pass's IR "
-                 "and tree, the bytecode, a slider per input and the outputs the runtime "
-                 "computes, recompiled when a file changes");
+  CLI::App *cmd = app.add_subcommand("inspect", kInspectSummary);
   cmd->add_option("files", opts->config.files,
                   "Expression files (.expr, .xml, .ma), a rig description (RIG.json), or a "
                   "scene with joints (.ma) and more expression files")
