@@ -8,8 +8,9 @@
 #   utils/test-install.sh BUILD_DIR SCRATCH_DIR [SOURCE_DIR]
 #
 # SCRATCH_DIR is deleted and recreated. Checks, in order:
-#   - cmake --install puts bin/rigc, the runtime library and headers, the CMake package and the
-#     docs into the prefix; the installed rigc runs and names both versions;
+#   - cmake --install puts bin/rigc and bin/rigc-inspect, the runtime library and headers, the
+#     CMake package and the docs into the prefix; the installed rigc runs and names both
+#     versions, and its `rigc inspect` runs the bin/rigc-inspect beside it;
 #   - the exported rigc::runtime has no link dependency, and the example engine, linked with
 #     rigc::runtime only, needs no shared library beyond the C++ and C runtimes;
 #   - the example builds (both rigs compiled by rigc_add_rig, one also as C++, and a character by
@@ -30,7 +31,7 @@ prefix="$scratch/prefix"
 
 echo "== install"
 cmake --install "$build" --prefix "$prefix" > "$scratch/install.log"
-for f in bin/rigc lib/librigc_runtime.a include/rigc/Program.h include/rigc/Format.h \
+for f in bin/rigc bin/rigc-inspect lib/librigc_runtime.a include/rigc/Program.h include/rigc/Format.h \
          include/rigc/Operations.def lib/cmake/rigc/rigcConfig.cmake \
          lib/cmake/rigc/rigcConfigVersion.cmake lib/cmake/rigc/rigcTargets.cmake \
          lib/cmake/rigc/RigcRig.cmake share/doc/rigc/docs/tutorial.md share/doc/rigc/docs/README.md share/doc/rigc/README.md \
@@ -39,6 +40,10 @@ for f in bin/rigc lib/librigc_runtime.a include/rigc/Program.h include/rigc/Form
   echo "installed $f"
 done
 "$prefix/bin/rigc" --version
+# The inspect options are rigc-inspect's alone (tools/CMakeLists.txt): their help proves the exec.
+inspect_help="$("$prefix/bin/rigc" inspect --help)"
+[[ "$inspect_help" == *--page-dir* ]] || fail "the installed rigc inspect --help does not show bin/rigc-inspect's options"
+echo "rigc inspect runs bin/rigc-inspect"
 
 echo "== the runtime's link interface"
 # The exported target must carry no INTERFACE_LINK_LIBRARIES: nothing beyond the standard library.
