@@ -9,7 +9,7 @@
 # The libraries are built before this directory is added, so their coverage
 # and sanitizer flags are attached here, per target: every rigc library gets
 # -fsanitize=fuzzer-no-link (edge coverage for libFuzzer) plus ASan + UBSan,
-# and every executable that links them (the rigc tool, these targets) links
+# and every executable that links them (rigc, rigc-inspect, these targets) links
 # the sanitizer runtimes. UBSan does not recover: a finding aborts, so
 # libFuzzer records it as a crash.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -60,7 +60,7 @@ int parseAndRun(const std::vector<std::string> &args, std::span<const Command> c
     return args.size() > 1 && args[1] == c.name;
   });
   for (const Command &c : commands)
-    if (named == commands.end() || named->name == c.name)
+    if (named == commands.end() || &*named == &c)
       c.add(app, exitCode);
   std::vector<char *> argv;
   for (const std::string &arg : args)

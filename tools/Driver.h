@@ -44,6 +44,7 @@ unsigned long escapedExceptionCount();
 
 /// Runs `rigc args[1] args[2] ...` (args[0] is the program name) and returns
 /// its exit status. Output goes to std::cout, diagnostics to std::cerr.
+/// `rigc inspect ...` replaces the process with rigc-inspect (tools/InspectLauncher.h).
 int runCommandLine(const std::vector<std::string> &args);
 
 /// runCommandLine with `commands` in place of rigc's: rigc-inspect's main()
