@@ -285,6 +285,7 @@ def main():
 
     r = ratio("BM_Synthetic134_FastProgram", "BM_Synthetic134_GeneratedCpp")
     target("best VM engine ≤ 3× the generated C++ (rig 2)", r, r is not None and r <= 3, f"{r:.2f}×" if r else "")
+    target("FastProgram scalar ≤ 2× the generated C++ (rig 2)", r, r is not None and r <= 2, f"{r:.2f}×" if r else "")
     r = ratio("BM_Synthetic134_Muparser", "BM_Synthetic134_FastProgram")
     target("best VM engine ≥ 3× faster than muparser", r, r is not None and r >= 3, f"{r:.1f}× faster" if r else "")
     r = ratio("BM_Crowd1000_Batch8", "BM_Crowd1000_GeneratedCpp")
@@ -321,6 +322,8 @@ def main():
     if s134:
         target("134-expression rig < 6 kB (names stripped)", s134["strip"], s134["strip"] < 6000,
                f"{s134['strip']:,} B")
+        target("134-expression rig ≤ 4.5 kB (names stripped, every value exact)", s134["strip"],
+               s134["strip"] <= 4500, f"{s134['strip']:,} B")
         target("… aiming at 4 kB", s134["strip"], s134["strip"] <= 4096, f"{s134['strip']:,} B")
     allocs = [e.get("allocs/iter") for n, e in runs.items()
               if "error" not in e and e.get("allocs/iter") is not None and "Interpreter" not in n]
