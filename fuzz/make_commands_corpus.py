@@ -3,7 +3,8 @@
 examples and test inputs. Each seed is one option byte (fuzz/fuzz_commands.cpp: bits 0..2 the
 kind, bit 3 also strip names, bits 4..5 the -O level or the rig description's file kind) and the
 file, or for a rig description its JSON, a NUL, and its expression files NUL-separated. The
-.rigb and .rigc seeds are compiled with the rigc given, so run this again after a format change:
+.rigb and .rigc seeds are compiled with the rigc given, so run this again after a format change
+(the regression-* seeds, inputs fuzzing found, are kept):
 
     python3 fuzz/make_commands_corpus.py build/tools/rigc
 """
@@ -48,13 +49,16 @@ def rig_description(rel, ext_bits, ext):
 
 os.makedirs(out_dir, exist_ok=True)
 for old in os.listdir(out_dir):
-    os.remove(os.path.join(out_dir, old))
+    if not old.startswith("regression-"):
+        os.remove(os.path.join(out_dir, old))
 
 seed("xml-seed-rig-O2", XML | level(2), read("examples/seed-rig.xml"))
 seed("xml-lower-o0-O0-strip", XML | STRIP, read("test/frontend/lower-o0.xml"))
 seed("expr-shoulder-O1", EXPR | level(1), read("examples/RightShoulderTop_AUTO.expr"))
 seed("expr-pad-O2-strip", EXPR | level(2) | STRIP, read("test/pose/Inputs/pad.expr"))
 seed("ma-arm-O2", MA | level(2), read("examples/scene/arm.ma"))
+# Constraints, matrix and utility nodes in world space (their stages).
+seed("ma-world-O2", MA | level(2), read("examples/world/world.ma"))
 for name, rel in [("rig-ok", "test/pose/Inputs/ok.json"),
                   ("rig-female", "examples/female-retarget/female.json")]:
     bits, data = rig_description(rel, 0, ".expr")
@@ -79,4 +83,9 @@ with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([rigc, "pose", os.path.join(root, rel), "--write-character", rigc_file],
                        check=True)
         seed(name, RIGC, open(rigc_file, "rb").read())
+    # A character whose rig reads joints' world matrices (stages between joint transforms).
+    world = os.path.join(tmp, "world.rigc")
+    subprocess.run([rigc, "character", os.path.join(root, "examples/world/world.ma"), "-o", world],
+                   check=True)
+    seed("rigc-world", RIGC, open(world, "rb").read())
 print("wrote %d seeds to %s" % (len(os.listdir(out_dir)), out_dir))

@@ -202,3 +202,352 @@ connectAttr "wrist.t" "h_aim_aimConstraint1.tg[1].tt";
 connectAttr "wrist.pm" "h_aim_aimConstraint1.tg[1].tpm";
 connectAttr "h_aim_aimConstraint1.w1" "h_aim_aimConstraint1.tg[1].tw";
 connectAttr "shoulder.wm" "h_aim_aimConstraint1.wum";
+// Utility and matrix nodes: helpers at the top driven through every other node of issue 19
+// (README.md, "Utility and matrix nodes"). First what several of them read: the shoulder's and
+// the elbow's world matrices decomposed (xyz, and zxy for the quaternion pairBlend), the
+// wrist's X axis and the elbow's.
+createNode decomposeMatrix -n "u_shoulder_dm";
+connectAttr "shoulder.wm" "u_shoulder_dm.imat";
+createNode decomposeMatrix -n "u_elbow_dm";
+connectAttr "elbow.wm" "u_elbow_dm.imat";
+createNode decomposeMatrix -n "u_elbow_dm2";
+	setAttr ".ro" 2;
+connectAttr "elbow.wm" "u_elbow_dm2.imat";
+createNode vectorProduct -n "u_wrist_x";
+	setAttr ".op" 3;
+	setAttr ".i1" -type "double3" 1 0 0;
+connectAttr "wrist.wm" "u_wrist_x.m";
+createNode vectorProduct -n "u_elbow_x";
+	setAttr ".op" 3;
+	setAttr ".i1" -type "double3" 1 0 0;
+connectAttr "elbow.wm" "u_elbow_x.m";
+// h_compose: the wrist recomposed from dm1 (yzx) by composeMatrix, inverted.
+createNode joint -n "h_compose";
+createNode composeMatrix -n "u_compose";
+	setAttr ".inputRotateOrder" 1;
+connectAttr "dm1.ot" "u_compose.it";
+connectAttr "dm1.or" "u_compose.ir";
+connectAttr "dm1.os" "u_compose.is";
+createNode inverseMatrix -n "u_inverse";
+connectAttr "u_compose.omat" "u_inverse.imat";
+createNode decomposeMatrix -n "u_inverse_dm";
+connectAttr "u_inverse.omat" "u_inverse_dm.imat";
+connectAttr "u_inverse_dm.ot" "h_compose.t";
+connectAttr "u_inverse_dm.or" "h_compose.r";
+connectAttr "u_inverse_dm.os" "h_compose.s";
+// h_axes: the wrist's unit axes (vector matrix products, normalized; Z their cross product) as
+// the rows of a fourByFourMatrix, transposed, then moved to the point (1, 0, 0) of the elbow's
+// space (pointMatrixMult, composeMatrix, multMatrix).
+createNode joint -n "h_axes";
+createNode vectorProduct -n "u_axis_x";
+	setAttr ".op" 3;
+	setAttr ".no" yes;
+	setAttr ".i1" -type "double3" 1 0 0;
+connectAttr "wrist.wm" "u_axis_x.m";
+createNode vectorProduct -n "u_axis_y";
+	setAttr ".op" 3;
+	setAttr ".no" yes;
+	setAttr ".i1" -type "double3" 0 1 0;
+connectAttr "wrist.wm" "u_axis_y.m";
+createNode vectorProduct -n "u_axis_z";
+	setAttr ".op" 2;
+connectAttr "u_axis_x.o" "u_axis_z.i1";
+connectAttr "u_axis_y.o" "u_axis_z.i2";
+createNode fourByFourMatrix -n "u_rows";
+connectAttr "u_axis_x.ox" "u_rows.in00";
+connectAttr "u_axis_x.oy" "u_rows.in01";
+connectAttr "u_axis_x.oz" "u_rows.in02";
+connectAttr "u_axis_y.ox" "u_rows.in10";
+connectAttr "u_axis_y.oy" "u_rows.in11";
+connectAttr "u_axis_y.oz" "u_rows.in12";
+connectAttr "u_axis_z.ox" "u_rows.in20";
+connectAttr "u_axis_z.oy" "u_rows.in21";
+connectAttr "u_axis_z.oz" "u_rows.in22";
+createNode transposeMatrix -n "u_transpose";
+connectAttr "u_rows.output" "u_transpose.imat";
+createNode pointMatrixMult -n "u_elbow_point";
+	setAttr ".ip" -type "double3" 1 0 0;
+connectAttr "elbow.wm" "u_elbow_point.im";
+createNode composeMatrix -n "u_move";
+connectAttr "u_elbow_point.o" "u_move.it";
+createNode multMatrix -n "u_axes_mm";
+connectAttr "u_transpose.omat" "u_axes_mm.i[0]";
+connectAttr "u_move.omat" "u_axes_mm.i[1]";
+createNode decomposeMatrix -n "u_axes_dm";
+connectAttr "u_axes_mm.o" "u_axes_dm.imat";
+connectAttr "u_axes_dm.ot" "h_axes.t";
+connectAttr "u_axes_dm.or" "h_axes.r";
+connectAttr "u_axes_dm.os" "h_axes.s";
+// h_point_product: the point (1, 2, 0) of the elbow's space (vectorProduct, point matrix
+// product); h_normal: the elbow's world position normalized (vectorProduct 0, normalizeOutput).
+createNode joint -n "h_point_product";
+createNode vectorProduct -n "u_point_product";
+	setAttr ".op" 4;
+	setAttr ".i1" -type "double3" 1 2 0;
+connectAttr "elbow.wm" "u_point_product.m";
+connectAttr "u_point_product.o" "h_point_product.t";
+createNode joint -n "h_normal";
+createNode vectorProduct -n "u_normal";
+	setAttr ".op" 0;
+	setAttr ".no" yes;
+connectAttr "u_elbow_dm.ot" "u_normal.i1";
+connectAttr "u_normal.o" "h_normal.t";
+// h_distance: the shoulder-to-wrist distance (distanceBetween of the world matrices) times 0.5,
+// over 20 and minus 20 (floatMath 2, 3, 1), as translate X, Y, Z.
+createNode joint -n "h_distance";
+createNode distanceBetween -n "u_distance";
+connectAttr "shoulder.wm" "u_distance.im1";
+connectAttr "wrist.wm" "u_distance.im2";
+createNode floatMath -n "u_half";
+	setAttr "._fb" 0.5;
+	setAttr "._cnd" 2;
+connectAttr "u_distance.d" "u_half._fa";
+createNode floatMath -n "u_ratio";
+	setAttr "._fb" 20;
+	setAttr "._cnd" 3;
+connectAttr "u_distance.d" "u_ratio._fa";
+createNode floatMath -n "u_less";
+	setAttr "._fb" 20;
+	setAttr "._cnd" 1;
+connectAttr "u_distance.d" "u_less._fa";
+connectAttr "u_half.of" "h_distance.tx";
+connectAttr "u_ratio.of" "h_distance.ty";
+connectAttr "u_less.of" "h_distance.tz";
+// h_scalars: translate X a blendWeighted (distance 0.25, dot 2), Y a floatCondition (the half
+// distance while the arm is bent, distance < 19.99 by a condition node, else the dot), Z the
+// dot of the shoulder's Y axis and the wrist's X axis (vectorProduct 1, normalizeOutput).
+createNode joint -n "h_scalars";
+createNode vectorProduct -n "u_shoulder_y";
+	setAttr ".op" 3;
+	setAttr ".i1" -type "double3" 0 1 0;
+connectAttr "shoulder.wm" "u_shoulder_y.m";
+createNode vectorProduct -n "u_dot";
+	setAttr ".op" 1;
+	setAttr ".no" yes;
+connectAttr "u_shoulder_y.o" "u_dot.i1";
+connectAttr "u_wrist_x.o" "u_dot.i2";
+createNode blendWeighted -n "u_weighted";
+	setAttr ".w[0]" 0.25;
+	setAttr ".w[1]" 2;
+connectAttr "u_distance.d" "u_weighted.i[0]";
+connectAttr "u_dot.ox" "u_weighted.i[1]";
+createNode condition -n "u_bent";
+	setAttr ".op" 4;
+	setAttr ".st" 19.99;
+	setAttr ".ct" -type "float3" 1 1 1;
+	setAttr ".cf" -type "float3" 0 0 0;
+connectAttr "u_distance.d" "u_bent.ft";
+createNode floatCondition -n "u_choose";
+connectAttr "u_bent.ocr" "u_choose._cnd";
+connectAttr "u_half.of" "u_choose._fa";
+connectAttr "u_dot.ox" "u_choose._fb";
+connectAttr "u_weighted.o" "h_scalars.tx";
+connectAttr "u_choose.of" "h_scalars.ty";
+connectAttr "u_dot.ox" "h_scalars.tz";
+// h_angle: angleBetween (1, 2, 3) and the wrist's X axis, its angle as rotate X and its axis as
+// translate; h_euler: angleBetween's euler output (xyz) from the elbow's X axis to the wrist's
+// (parallel in the x90 frame: no rotation).
+createNode joint -n "h_angle";
+createNode angleBetween -n "u_angle";
+	setAttr ".v1" -type "double3" 1 2 3;
+connectAttr "u_wrist_x.o" "u_angle.v2";
+connectAttr "u_angle.a" "h_angle.rx";
+connectAttr "u_angle.ax" "h_angle.t";
+createNode joint -n "h_euler";
+createNode angleBetween -n "u_euler";
+connectAttr "u_elbow_x.o" "u_euler.v1";
+connectAttr "u_wrist_x.o" "u_euler.v2";
+connectAttr "u_euler.eu" "h_euler.r";
+// h_pair_euler: pairBlend by Euler channels (weight 0.25) from the shoulder's world translate
+// and rotate (xyz) to the elbow's; h_pair_quat (rotate order zxy): pairBlend by quaternion
+// (weight 0.3) from the elbow's world rotation to the wrist's, both in zxy (u_elbow_dm2, dm2).
+createNode joint -n "h_pair_euler";
+createNode pairBlend -n "u_pair_euler";
+	setAttr ".w" 0.25;
+connectAttr "u_shoulder_dm.ot" "u_pair_euler.it1";
+connectAttr "u_shoulder_dm.or" "u_pair_euler.ir1";
+connectAttr "u_elbow_dm.ot" "u_pair_euler.it2";
+connectAttr "u_elbow_dm.or" "u_pair_euler.ir2";
+connectAttr "u_pair_euler.ot" "h_pair_euler.t";
+connectAttr "u_pair_euler.or" "h_pair_euler.r";
+createNode joint -n "h_pair_quat";
+	setAttr ".ro" 2;
+createNode pairBlend -n "u_pair_quat";
+	setAttr ".w" 0.3;
+	setAttr ".ri" 1;
+	setAttr ".ro" 2;
+connectAttr "u_elbow_dm.ot" "u_pair_quat.it1";
+connectAttr "u_elbow_dm2.or" "u_pair_quat.ir1";
+connectAttr "dm0.ot" "u_pair_quat.it2";
+connectAttr "dm2.or" "u_pair_quat.ir2";
+connectAttr "u_pair_quat.ot" "h_pair_quat.t";
+connectAttr "u_pair_quat.or" "h_pair_quat.r";
+
+// Constraint modes (issue 19 §3; README.md, "Constraint modes"): aimConstraint worldUpType scene
+// and none, an aim at a target on its up vector (in pose-extended-y90.json), interpType Average
+// with two weighted targets, and the rest position where a channel drives the weights to 0.
+// h_aim_scene (at (0, 0, -3) under root, stored in .ct) aims X at elbow (1) and wrist (2), its
+// up Y toward the scene's up axis (Y: the scene has no upAxisScriptNode).
+createNode joint -n "h_aim_scene" -p "root";
+	setAttr ".t" -type "double3" 0 0 -3;
+createNode aimConstraint -n "h_aim_scene_aimConstraint1" -p "h_aim_scene";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "elbowW0" -dv 1 -min 0 -at "double";
+	addAttr -dcb 0 -ci true -k true -sn "w1" -ln "wristW1" -dv 1 -min 0 -at "double";
+	setAttr -k on ".w1" 2;
+	setAttr -s 2 ".tg";
+	setAttr ".wut" 0;
+	setAttr ".ct" -type "double3" 0 0 -3;
+connectAttr "h_aim_scene_aimConstraint1.crx" "h_aim_scene.rx";
+connectAttr "h_aim_scene_aimConstraint1.cry" "h_aim_scene.ry";
+connectAttr "h_aim_scene_aimConstraint1.crz" "h_aim_scene.rz";
+connectAttr "h_aim_scene.pim" "h_aim_scene_aimConstraint1.cpim";
+connectAttr "h_aim_scene.ro" "h_aim_scene_aimConstraint1.cro";
+connectAttr "elbow.t" "h_aim_scene_aimConstraint1.tg[0].tt";
+connectAttr "elbow.pm" "h_aim_scene_aimConstraint1.tg[0].tpm";
+connectAttr "h_aim_scene_aimConstraint1.w0" "h_aim_scene_aimConstraint1.tg[0].tw";
+connectAttr "wrist.t" "h_aim_scene_aimConstraint1.tg[1].tt";
+connectAttr "wrist.pm" "h_aim_scene_aimConstraint1.tg[1].tpm";
+connectAttr "h_aim_scene_aimConstraint1.w1" "h_aim_scene_aimConstraint1.tg[1].tw";
+// h_aim_up (at (10, 0, 0) under root) aims X at the elbow with the scene up: in
+// pose-extended-y90.json the elbow is at world (10, 10, 0), straight above it, on its up vector.
+createNode joint -n "h_aim_up" -p "root";
+	setAttr ".t" -type "double3" 10 0 0;
+createNode aimConstraint -n "h_aim_up_aimConstraint1" -p "h_aim_up";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "elbowW0" -dv 1 -min 0 -at "double";
+	setAttr ".wut" 0;
+	setAttr ".ct" -type "double3" 10 0 0;
+connectAttr "h_aim_up_aimConstraint1.crx" "h_aim_up.rx";
+connectAttr "h_aim_up_aimConstraint1.cry" "h_aim_up.ry";
+connectAttr "h_aim_up_aimConstraint1.crz" "h_aim_up.rz";
+connectAttr "h_aim_up.pim" "h_aim_up_aimConstraint1.cpim";
+connectAttr "h_aim_up.ro" "h_aim_up_aimConstraint1.cro";
+connectAttr "elbow.t" "h_aim_up_aimConstraint1.tg[0].tt";
+connectAttr "elbow.pm" "h_aim_up_aimConstraint1.tg[0].tpm";
+connectAttr "h_aim_up_aimConstraint1.w0" "h_aim_up_aimConstraint1.tg[0].tw";
+// h_aim_none (at (0, -2, 0) under root) turns its Z (aimVector (0, 0, 1)) toward elbow and wrist
+// (1, 1) by the least rotation from root's space (worldUpType none).
+createNode joint -n "h_aim_none" -p "root";
+	setAttr ".t" -type "double3" 0 -2 0;
+createNode aimConstraint -n "h_aim_none_aimConstraint1" -p "h_aim_none";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "elbowW0" -dv 1 -min 0 -at "double";
+	addAttr -dcb 0 -ci true -k true -sn "w1" -ln "wristW1" -dv 1 -min 0 -at "double";
+	setAttr -s 2 ".tg";
+	setAttr ".a" -type "double3" 0 0 1;
+	setAttr ".wut" 4;
+	setAttr ".ct" -type "double3" 0 -2 0;
+connectAttr "h_aim_none_aimConstraint1.crx" "h_aim_none.rx";
+connectAttr "h_aim_none_aimConstraint1.cry" "h_aim_none.ry";
+connectAttr "h_aim_none_aimConstraint1.crz" "h_aim_none.rz";
+connectAttr "h_aim_none.pim" "h_aim_none_aimConstraint1.cpim";
+connectAttr "h_aim_none.ro" "h_aim_none_aimConstraint1.cro";
+connectAttr "elbow.t" "h_aim_none_aimConstraint1.tg[0].tt";
+connectAttr "elbow.pm" "h_aim_none_aimConstraint1.tg[0].tpm";
+connectAttr "h_aim_none_aimConstraint1.w0" "h_aim_none_aimConstraint1.tg[0].tw";
+connectAttr "wrist.t" "h_aim_none_aimConstraint1.tg[1].tt";
+connectAttr "wrist.pm" "h_aim_none_aimConstraint1.tg[1].tpm";
+connectAttr "h_aim_none_aimConstraint1.w1" "h_aim_none_aimConstraint1.tg[1].tw";
+// h_orient_avg (rotate order yxz) takes the Average (interpType unset: its default) of the
+// shoulder's (1) and the wrist's (3) world rotations.
+createNode joint -n "h_orient_avg" -p "root";
+	setAttr ".ro" 4;
+createNode orientConstraint -n "h_orient_avg_orientConstraint1" -p "h_orient_avg";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "shoulderW0" -dv 1 -min 0 -at "double";
+	addAttr -dcb 0 -ci true -k true -sn "w1" -ln "wristW1" -dv 1 -min 0 -at "double";
+	setAttr -k on ".w1" 3;
+	setAttr -s 2 ".tg";
+connectAttr "h_orient_avg_orientConstraint1.crx" "h_orient_avg.rx";
+connectAttr "h_orient_avg_orientConstraint1.cry" "h_orient_avg.ry";
+connectAttr "h_orient_avg_orientConstraint1.crz" "h_orient_avg.rz";
+connectAttr "h_orient_avg.pim" "h_orient_avg_orientConstraint1.cpim";
+connectAttr "h_orient_avg.ro" "h_orient_avg_orientConstraint1.cro";
+connectAttr "h_orient_avg.jo" "h_orient_avg_orientConstraint1.cjo";
+connectAttr "shoulder.r" "h_orient_avg_orientConstraint1.tg[0].tr";
+connectAttr "shoulder.ro" "h_orient_avg_orientConstraint1.tg[0].tro";
+connectAttr "shoulder.jo" "h_orient_avg_orientConstraint1.tg[0].tjo";
+connectAttr "shoulder.pm" "h_orient_avg_orientConstraint1.tg[0].tpm";
+connectAttr "h_orient_avg_orientConstraint1.w0" "h_orient_avg_orientConstraint1.tg[0].tw";
+connectAttr "wrist.r" "h_orient_avg_orientConstraint1.tg[1].tr";
+connectAttr "wrist.ro" "h_orient_avg_orientConstraint1.tg[1].tro";
+connectAttr "wrist.jo" "h_orient_avg_orientConstraint1.tg[1].tjo";
+connectAttr "wrist.pm" "h_orient_avg_orientConstraint1.tg[1].tpm";
+connectAttr "h_orient_avg_orientConstraint1.w1" "h_orient_avg_orientConstraint1.tg[1].tw";
+// h_parent_avg: a child of the shoulder (1) and the elbow (3) at stored offsets, its rotations
+// blended by Average (.int 1, written).
+createNode joint -n "h_parent_avg" -p "root";
+createNode parentConstraint -n "h_parent_avg_parentConstraint1" -p "h_parent_avg";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "shoulderW0" -dv 1 -min 0 -at "double";
+	addAttr -dcb 0 -ci true -k true -sn "w1" -ln "elbowW1" -dv 1 -min 0 -at "double";
+	setAttr -k on ".w1" 3;
+	setAttr -s 2 ".tg";
+	setAttr ".tg[0].tot" -type "double3" 0 2 0;
+	setAttr ".tg[0].tor" -type "double3" 0 0 45;
+	setAttr ".tg[1].tot" -type "double3" 1 0 0;
+	setAttr ".tg[1].tor" -type "double3" 30 0 0;
+	setAttr ".int" 1;
+connectAttr "h_parent_avg_parentConstraint1.ctx" "h_parent_avg.tx";
+connectAttr "h_parent_avg_parentConstraint1.cty" "h_parent_avg.ty";
+connectAttr "h_parent_avg_parentConstraint1.ctz" "h_parent_avg.tz";
+connectAttr "h_parent_avg_parentConstraint1.crx" "h_parent_avg.rx";
+connectAttr "h_parent_avg_parentConstraint1.cry" "h_parent_avg.ry";
+connectAttr "h_parent_avg_parentConstraint1.crz" "h_parent_avg.rz";
+connectAttr "h_parent_avg.pim" "h_parent_avg_parentConstraint1.cpim";
+connectAttr "h_parent_avg.ro" "h_parent_avg_parentConstraint1.cro";
+connectAttr "h_parent_avg.jo" "h_parent_avg_parentConstraint1.cjo";
+connectAttr "h_parent_avg.rp" "h_parent_avg_parentConstraint1.crp";
+connectAttr "h_parent_avg.rpt" "h_parent_avg_parentConstraint1.crt";
+connectAttr "shoulder.t" "h_parent_avg_parentConstraint1.tg[0].tt";
+connectAttr "shoulder.r" "h_parent_avg_parentConstraint1.tg[0].tr";
+connectAttr "shoulder.ro" "h_parent_avg_parentConstraint1.tg[0].tro";
+connectAttr "shoulder.jo" "h_parent_avg_parentConstraint1.tg[0].tjo";
+connectAttr "shoulder.pm" "h_parent_avg_parentConstraint1.tg[0].tpm";
+connectAttr "h_parent_avg_parentConstraint1.w0" "h_parent_avg_parentConstraint1.tg[0].tw";
+connectAttr "elbow.t" "h_parent_avg_parentConstraint1.tg[1].tt";
+connectAttr "elbow.r" "h_parent_avg_parentConstraint1.tg[1].tr";
+connectAttr "elbow.ro" "h_parent_avg_parentConstraint1.tg[1].tro";
+connectAttr "elbow.jo" "h_parent_avg_parentConstraint1.tg[1].tjo";
+connectAttr "elbow.pm" "h_parent_avg_parentConstraint1.tg[1].tpm";
+connectAttr "h_parent_avg_parentConstraint1.w1" "h_parent_avg_parentConstraint1.tg[1].tw";
+// h_rest: a parentConstraint (Shortest) on the shoulder and the elbow whose two weights are a
+// switch, 1 where wrist.sx > 1.5 (a condition node), else 0: 1 in pose-bent.json (the wrist
+// scaled by 2), 0 in the extended frames, where the rest position holds (.erp on; rst, rsrr as
+// the command writes them, values of h_rest's channels). A switch, as rigs drive weights, and
+// not wrist.sx - 1: a scale decomposed in float (the batch pose job) is 1 only within an ulp, and
+// the rest position is all or nothing at a weight sum of exactly 0.
+createNode condition -n "rest_weight";
+	setAttr ".op" 2;
+	setAttr ".st" 1.5;
+	setAttr ".ct" -type "float3" 1 1 1;
+	setAttr ".cf" -type "float3" 0 0 0;
+connectAttr "wrist.sx" "rest_weight.ft";
+createNode joint -n "h_rest" -p "root";
+createNode parentConstraint -n "h_rest_parentConstraint1" -p "h_rest";
+	addAttr -dcb 0 -ci true -k true -sn "w0" -ln "shoulderW0" -dv 1 -min 0 -at "double";
+	addAttr -dcb 0 -ci true -k true -sn "w1" -ln "elbowW1" -dv 1 -min 0 -at "double";
+	setAttr -s 2 ".tg";
+	setAttr ".int" 2;
+	setAttr ".erp" yes;
+	setAttr ".rst" -type "double3" 2 -3 1;
+	setAttr ".rsrr" -type "double3" 0 45 0;
+connectAttr "rest_weight.ocr" "h_rest_parentConstraint1.w0";
+connectAttr "rest_weight.ocr" "h_rest_parentConstraint1.w1";
+connectAttr "h_rest_parentConstraint1.ctx" "h_rest.tx";
+connectAttr "h_rest_parentConstraint1.cty" "h_rest.ty";
+connectAttr "h_rest_parentConstraint1.ctz" "h_rest.tz";
+connectAttr "h_rest_parentConstraint1.crx" "h_rest.rx";
+connectAttr "h_rest_parentConstraint1.cry" "h_rest.ry";
+connectAttr "h_rest_parentConstraint1.crz" "h_rest.rz";
+connectAttr "h_rest.pim" "h_rest_parentConstraint1.cpim";
+connectAttr "h_rest.ro" "h_rest_parentConstraint1.cro";
+connectAttr "h_rest.jo" "h_rest_parentConstraint1.cjo";
+connectAttr "shoulder.t" "h_rest_parentConstraint1.tg[0].tt";
+connectAttr "shoulder.r" "h_rest_parentConstraint1.tg[0].tr";
+connectAttr "shoulder.ro" "h_rest_parentConstraint1.tg[0].tro";
+connectAttr "shoulder.jo" "h_rest_parentConstraint1.tg[0].tjo";
+connectAttr "shoulder.pm" "h_rest_parentConstraint1.tg[0].tpm";
+connectAttr "h_rest_parentConstraint1.w0" "h_rest_parentConstraint1.tg[0].tw";
+connectAttr "elbow.t" "h_rest_parentConstraint1.tg[1].tt";
+connectAttr "elbow.r" "h_rest_parentConstraint1.tg[1].tr";
+connectAttr "elbow.ro" "h_rest_parentConstraint1.tg[1].tro";
+connectAttr "elbow.jo" "h_rest_parentConstraint1.tg[1].tjo";
+connectAttr "elbow.pm" "h_rest_parentConstraint1.tg[1].tpm";
+connectAttr "h_rest_parentConstraint1.w1" "h_rest_parentConstraint1.tg[1].tw";
