@@ -593,13 +593,19 @@ RIGC_CLONE_FOR_AVX2 void Character::evaluateInMayaBasis(std::span<const Mat4> an
   for (uint32_t j = 0; j < n; ++j) {
     const CharacterJoint &joint = joints_[j];
     const JobJoint &job = job_[j];
-    Mat4 local;
+    // The local is multiplied where it lies (the bind local, or the
+    // animated local parked in renderModel[j]), not first copied into one
+    // variable for every case: with the copy the compiler kept half of it
+    // in scalar registers across the switch and multiplied at half width,
+    // spilling the parent's rows (about 40 instructions more per joint).
+    Mat4 built;
+    const Mat4 *local = &built;
     switch (job.localFrom) {
     case LocalFrom::Bind:
-      local = bindLocal_[j];
+      local = &bindLocal_[j];
       break;
     case LocalFrom::AnimatedLocal:
-      local = renderModel[j];
+      local = &renderModel[j];
       break;
     case LocalFrom::DrivenTranslate: {
       // composeLocal writes the translate channels into 12..14 and
@@ -618,10 +624,10 @@ RIGC_CLONE_FOR_AVX2 void Character::evaluateInMayaBasis(std::span<const Mat4> an
           skinning[j] = multiply(inverseBindModel_[j], renderModel[j]);
         continue;
       }
-      local = bind;
-      local[12] = t[0];
-      local[13] = t[1];
-      local[14] = t[2];
+      built = bind;
+      built[12] = t[0];
+      built[13] = t[1];
+      built[14] = t[2];
       break;
     }
     case LocalFrom::DrivenCompose: {
@@ -636,11 +642,11 @@ RIGC_CLONE_FOR_AVX2 void Character::evaluateInMayaBasis(std::span<const Mat4> an
         ch.rotate[k] = mine[3 + k];
         ch.scale[k] = mine[6 + k];
       }
-      local = toEngineUnits(composeLocal(ch, orient_[j], joint.rotateOrder, parentScaleOf(j)), units);
+      built = toEngineUnits(composeLocal(ch, orient_[j], joint.rotateOrder, parentScaleOf(j)), units);
       break;
     }
     }
-    renderModel[j] = joint.parent == kNoIndex ? local : multiply(local, renderModel[joint.parent]);
+    renderModel[j] = joint.parent == kNoIndex ? *local : multiply(*local, renderModel[joint.parent]);
     if (!skinning.empty())
       skinning[j] = multiply(inverseBindModel_[j], renderModel[j]);
   }
