@@ -38,13 +38,13 @@ enum Opcode : uint8_t {
   OpMove,   ///< dst = src[0]
   OpAffine, ///< an affine chain: `chain` (see FastProgram.cpp)
   OpGroup,  ///< a group of pure-affine expressions: `group`
-  // The scalar code's groups, one opcode per (terms, start, constant) so each
-  // has its own unrolled loop and its own dispatch: OpGroupFirst + index.
-  // Index (terms-1)*4 + start*2 + constant; C: constants inline, S: a start.
-  OpG1, OpG1C, OpG1S, OpG1SC, OpG2, OpG2C, OpG2S, OpG2SC,
-  OpG3, OpG3C, OpG3S, OpG3SC, OpG4, OpG4C, OpG4S, OpG4SC,
+  // The scalar code's groups, one opcode per (terms, constant) so each has
+  // its own unrolled loop and its own dispatch: OpGroupFirst + (terms-1)*2 +
+  // constant; C: constants inline. Every scalar group has a start (-0.0 for
+  // a member without one: FastSchedule.cpp).
+  OpG1, OpG1C, OpG2, OpG2C, OpG3, OpG3C, OpG4, OpG4C,
   OpGroupFirst = OpG1,
-  OpGroupLast = OpG4SC,
+  OpGroupLast = OpG4C,
   OpSelGroup, ///< a group of compare-and-selects: `selects`
   OpSelArms,  ///< a group of compare-and-selects of affine arms: `arms`
   // The scalar code's SelArms groups, one opcode per term count and
@@ -138,10 +138,12 @@ struct Schedule {
 std::vector<uint32_t> dependencyLevels(const Program &program);
 
 /// FastSchedule.cpp: the translation's code in levels, grouped, hoisting at
-/// most `hoistLimit` temporaries per chunk of a level, and with `selectArms`
-/// making compare-and-selects of two affine arms SelArms groups (the scalar
-/// code). Appends renamed copies of chains' terms to `t.terms`.
+/// most `hoistLimit` temporaries per chunk of a level, with `selectArms`
+/// making compare-and-selects of two affine arms SelArms groups and with
+/// `startEveryGroup` giving start-less group members a -0.0 start (both the
+/// scalar code's). Appends renamed copies of chains' terms to `t.terms` and,
+/// with `startEveryGroup`, -0.0 to `t.constants` unless there.
 Schedule schedule(Translation &t, const std::vector<uint32_t> &level, uint32_t hoistLimit,
-                  bool selectArms);
+                  bool selectArms, bool startEveryGroup);
 
 } // namespace rigc::fast

@@ -140,13 +140,13 @@ void resolveSchedule(Schedule &sched, const std::vector<float> &constants, const
   }
 }
 
-/// The scalar code's group opcodes name their form (OpGroupFirst + index,
-/// OpSelArmsFirst + (terms - 1) * 4 + comparison).
+/// The scalar code's group opcodes name their form (OpGroupFirst + (terms -
+/// 1) * 2 + constant: every scalar group has a start; OpSelArmsFirst +
+/// (terms - 1) * 4 + comparison).
 void specializeGroups(std::vector<Instruction> &code) {
   for (Instruction &insn : code)
     if (insn.op == OpGroup)
-      insn.op = static_cast<uint8_t>(OpGroupFirst + (insn.group.terms - 1) * 4 + insn.group.hasStart * 2 +
-                                     insn.group.constant);
+      insn.op = static_cast<uint8_t>(OpGroupFirst + (insn.group.terms - 1) * 2 + insn.group.constant);
     else if (insn.op == OpSelArms)
       insn.op = static_cast<uint8_t>(OpSelArmsFirst + (insn.arms.terms - 1) * 4 +
                                      selectArmsComparison(insn.arms.compare));
@@ -162,8 +162,8 @@ FastProgram::FastProgram(const Program &program) : plugCount_(program.plugCount(
     initValues_.push_back(view.init);
   }
   const std::vector<uint32_t> level = dependencyLevels(program);
-  Schedule scalar = schedule(t, level, ~0u, /*selectArms=*/true);
-  Schedule batch = schedule(t, level, kBatchHoistLimit, /*selectArms=*/false);
+  Schedule scalar = schedule(t, level, ~0u, /*selectArms=*/true, /*startEveryGroup=*/true);
+  Schedule batch = schedule(t, level, kBatchHoistLimit, /*selectArms=*/false, /*startEveryGroup=*/false);
   groupedExpressions_ = scalar.groupedExpressions;
   constants_ = std::move(t.constants);
   tables_ = std::move(t.tables);

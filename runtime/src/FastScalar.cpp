@@ -41,37 +41,41 @@ inline float affine(const FastProgram::Chain &chain, const uint32_t *terms, cons
   return acc;
 }
 
-/// One record of a group, (output, [start], x1, k1, ..., xN, kN); with
+/// One record of a group, (output, start, x1, k1, ..., xN, kN); with
 /// `Constant` every k and the start are the constants' float bits.
-template <unsigned N, bool Start, bool Constant>
+template <unsigned N, bool Constant>
 RIGC_ALWAYS_INLINE void affineRecord(const uint32_t *record, float *f) {
   auto coefficient = [f](uint32_t k) { return Constant ? std::bit_cast<float>(k) : f[k]; };
-  const uint32_t *term = record + 1 + (Start ? 1 : 0);
-  float acc = Start ? sem::madd(f[term[0]], coefficient(term[1]), coefficient(record[1]))
-                    : sem::mul(f[term[0]], coefficient(term[1]));
+  const uint32_t *term = record + 2;
+  float acc = sem::madd(f[term[0]], coefficient(term[1]), coefficient(record[1]));
   for (unsigned i = 1; i < N; ++i)
     acc = sem::madd(f[term[2 * i]], coefficient(term[2 * i + 1]), acc);
   f[record[0]] = acc;
 }
 
-/// One group: `count` records, four per iteration (the loop's own
-/// instructions were a fifth of a record's), then the two and the one left.
-template <unsigned N, bool Start, bool Constant>
-RIGC_ALWAYS_INLINE void affineGroup(const uint32_t *record, uint32_t count, float *f) {
-  constexpr unsigned kStride = 1 + (Start ? 1 : 0) + 2 * N;
-  for (uint32_t quads = count >> 2; quads > 0; --quads, record += 4 * kStride) {
-    affineRecord<N, Start, Constant>(record, f);
-    affineRecord<N, Start, Constant>(record + kStride, f);
-    affineRecord<N, Start, Constant>(record + 2 * kStride, f);
-    affineRecord<N, Start, Constant>(record + 3 * kStride, f);
+/// `count` records of `Stride` words each, four per iteration (the loop's
+/// own instructions were a fifth of an affine record's), then the two and
+/// the one left.
+template <unsigned Stride, void (*Record)(const uint32_t *, float *)>
+RIGC_ALWAYS_INLINE void unrolled(const uint32_t *record, uint32_t count, float *f) {
+  for (uint32_t quads = count >> 2; quads > 0; --quads, record += 4 * Stride) {
+    Record(record, f);
+    Record(record + Stride, f);
+    Record(record + 2 * Stride, f);
+    Record(record + 3 * Stride, f);
   }
   if (count & 2u) {
-    affineRecord<N, Start, Constant>(record, f);
-    affineRecord<N, Start, Constant>(record + kStride, f);
-    record += 2 * kStride;
+    Record(record, f);
+    Record(record + Stride, f);
+    record += 2 * Stride;
   }
   if (count & 1u)
-    affineRecord<N, Start, Constant>(record, f);
+    Record(record, f);
+}
+
+template <unsigned N, bool Constant>
+RIGC_ALWAYS_INLINE void affineGroup(const uint32_t *record, uint32_t count, float *f) {
+  unrolled<2 + 2 * N, affineRecord<N, Constant>>(record, count, f);
 }
 
 /// A group of compare-and-selects of one comparison: records of (output,
@@ -91,21 +95,24 @@ void selectGroup(const FastProgram::SelectGroup &g, const uint32_t *groups, floa
   }
 }
 
-/// A SelArms group of one comparison: records of (output, lhs, rhs, then
+/// One record of a SelArms group of one comparison: (output, lhs, rhs, then
 /// arm, else arm), an arm (start, x1, k1, ..., xN, kN) of constants' bits.
 /// The arm is picked by an offset, not a branch, and only its terms run: the
 /// select's value, as the VMs' lazy select computes it.
 template <unsigned N, float (*Compare)(float, float)>
-RIGC_ALWAYS_INLINE void armsGroup(const uint32_t *record, uint32_t count, float *f) {
+RIGC_ALWAYS_INLINE void armsRecord(const uint32_t *record, float *f) {
   constexpr unsigned kArm = 1 + 2 * N;
-  for (uint32_t r = 0; r < count; ++r, record += 3 + 2 * kArm) {
-    const bool taken = sem::truthy(Compare(f[record[1]], f[record[2]]));
-    const uint32_t *arm = record + 3 + (taken ? 0 : kArm);
-    float acc = sem::madd(f[arm[1]], std::bit_cast<float>(arm[2]), std::bit_cast<float>(arm[0]));
-    for (unsigned i = 1; i < N; ++i)
-      acc = sem::madd(f[arm[1 + 2 * i]], std::bit_cast<float>(arm[2 + 2 * i]), acc);
-    f[record[0]] = acc;
-  }
+  const bool taken = sem::truthy(Compare(f[record[1]], f[record[2]]));
+  const uint32_t *arm = record + 3 + (taken ? 0 : kArm);
+  float acc = sem::madd(f[arm[1]], std::bit_cast<float>(arm[2]), std::bit_cast<float>(arm[0]));
+  for (unsigned i = 1; i < N; ++i)
+    acc = sem::madd(f[arm[1 + 2 * i]], std::bit_cast<float>(arm[2 + 2 * i]), acc);
+  f[record[0]] = acc;
+}
+
+template <unsigned N, float (*Compare)(float, float)>
+RIGC_ALWAYS_INLINE void armsGroup(const uint32_t *record, uint32_t count, float *f) {
+  unrolled<3 + 2 * (1 + 2 * N), armsRecord<N, Compare>>(record, count, f);
 }
 
 } // namespace
@@ -132,8 +139,7 @@ void FastProgram::evaluate(std::span<float> frame) const {
       // group into its specialized form (OpGroupFirst + index). Its slot is
       // Halt's, as in the switch form, whose default returns.
       &&do_Move, &&do_Affine, &&do_Halt,
-      &&do_G1, &&do_G1C, &&do_G1S, &&do_G1SC, &&do_G2, &&do_G2C, &&do_G2S, &&do_G2SC,
-      &&do_G3, &&do_G3C, &&do_G3S, &&do_G3SC, &&do_G4, &&do_G4C, &&do_G4S, &&do_G4SC,
+      &&do_G1, &&do_G1C, &&do_G2, &&do_G2C, &&do_G3, &&do_G3C, &&do_G4, &&do_G4C,
       // OpSelArms, like OpGroup, is always specialized (OpSelArmsFirst + terms - 1).
       &&do_SelGroup, &&do_Halt,
       &&do_SA1Eq, &&do_SA1Ne, &&do_SA1Gt, &&do_SA1Ge, &&do_SA2Eq, &&do_SA2Ne, &&do_SA2Gt, &&do_SA2Ge,
@@ -184,19 +190,15 @@ void FastProgram::evaluate(std::span<float> frame) const {
       f[ip->dst] = affine(ip->chain, terms, f);
       RIGC_NEXT();
     }
-#define RIGC_GROUP_CASE(LABEL, N, START, CONSTANT)                                              \
+#define RIGC_GROUP_CASE(LABEL, N, CONSTANT)                                                     \
     RIGC_CASE(LABEL) {                                                                         \
-      affineGroup<N, START, CONSTANT>(groups + ip->group.firstRecord, ip->group.records, f);   \
+      affineGroup<N, CONSTANT>(groups + ip->group.firstRecord, ip->group.records, f);          \
       RIGC_NEXT();                                                                             \
     }
-    RIGC_GROUP_CASE(G1, 1, false, false) RIGC_GROUP_CASE(G1C, 1, false, true)
-    RIGC_GROUP_CASE(G1S, 1, true, false) RIGC_GROUP_CASE(G1SC, 1, true, true)
-    RIGC_GROUP_CASE(G2, 2, false, false) RIGC_GROUP_CASE(G2C, 2, false, true)
-    RIGC_GROUP_CASE(G2S, 2, true, false) RIGC_GROUP_CASE(G2SC, 2, true, true)
-    RIGC_GROUP_CASE(G3, 3, false, false) RIGC_GROUP_CASE(G3C, 3, false, true)
-    RIGC_GROUP_CASE(G3S, 3, true, false) RIGC_GROUP_CASE(G3SC, 3, true, true)
-    RIGC_GROUP_CASE(G4, 4, false, false) RIGC_GROUP_CASE(G4C, 4, false, true)
-    RIGC_GROUP_CASE(G4S, 4, true, false) RIGC_GROUP_CASE(G4SC, 4, true, true)
+    RIGC_GROUP_CASE(G1, 1, false) RIGC_GROUP_CASE(G1C, 1, true)
+    RIGC_GROUP_CASE(G2, 2, false) RIGC_GROUP_CASE(G2C, 2, true)
+    RIGC_GROUP_CASE(G3, 3, false) RIGC_GROUP_CASE(G3C, 3, true)
+    RIGC_GROUP_CASE(G4, 4, false) RIGC_GROUP_CASE(G4C, 4, true)
 #undef RIGC_GROUP_CASE
     RIGC_CASE(SelGroup) {
       selectGroup(ip->selects, groups, f);

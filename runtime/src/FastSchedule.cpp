@@ -12,12 +12,16 @@
 // into a SelArms group, which evaluates only the chosen arm. The scalar code
 // hoists a whole level at once (its temporaries are in the caller's frame);
 // the batch code's temporaries live in a fixed array on the stack, so it ends
-// a chunk of the level (flush) before `hoistLimit` would be passed.
+// a chunk of the level (flush) before `hoistLimit` would be passed. The
+// scalar code's groups all have a start: a start-less one's is -0.0
+// (x*k + -0.0 is x*k bit for bit in the default rounding, +0 and NaN
+// included), so half the group kinds, fewer groups and fewer dispatches.
 //
 //===----------------------------------------------------------------------===//
 #include "FastCode.h"
 
 #include <algorithm>
+#include <bit>
 #include <unordered_map>
 
 namespace rigc::fast {
@@ -68,6 +72,16 @@ bool isCompareSelect(uint8_t op) {
   return false;
 }
 
+/// The -0.0 constant's operand, added to the constants unless there.
+uint32_t internNegativeZero(std::vector<float> &constants) {
+  const uint32_t bits = std::bit_cast<uint32_t>(-0.0f);
+  for (uint32_t c = 0; c < constants.size(); ++c)
+    if (std::bit_cast<uint32_t>(constants[c]) == bits)
+      return kConstTag | c;
+  constants.push_back(-0.0f);
+  return kConstTag | static_cast<uint32_t>(constants.size() - 1);
+}
+
 /// Which group an instruction joins: its terms, start and constant form.
 struct GroupKey {
   unsigned terms, start, constant;
@@ -96,8 +110,11 @@ private:
 
 class Scheduler {
 public:
-  Scheduler(std::vector<uint32_t> &terms, uint32_t hoistLimit, bool selectArms)
-      : terms_(terms), hoistLimit_(hoistLimit), selectArms_(selectArms) {}
+  /// `startPool`: the constants a -0.0 start for start-less group members
+  /// joins (when the first one needs it), or null to keep them start-less.
+  Scheduler(std::vector<uint32_t> &terms, uint32_t hoistLimit, bool selectArms,
+            std::vector<float> *startPool)
+      : terms_(terms), hoistLimit_(hoistLimit), selectArms_(selectArms), startPool_(startPool) {}
 
   /// Schedules one expression of the current level.
   void add(const std::vector<Instruction> &code) {
@@ -151,8 +168,18 @@ public:
   }
 
 private:
+  /// A group member's start: its own, or -0.0 in the scalar code.
+  uint32_t memberStart(const Instruction &i) {
+    const uint32_t start = startOf(i);
+    if (start != kNoStart || startPool_ == nullptr)
+      return start;
+    if (zeroStart_ == kNoStart)
+      zeroStart_ = internNegativeZero(*startPool_);
+    return zeroStart_;
+  }
+
   GroupKey keyOf(const Instruction &i) const {
-    return GroupKey{groupTerms(i), startOf(i) != kNoStart ? 1u : 0u,
+    return GroupKey{groupTerms(i), startOf(i) != kNoStart || startPool_ != nullptr ? 1u : 0u,
                     constantCoefficients(i, terms_) ? 1u : 0u};
   }
 
@@ -235,7 +262,7 @@ private:
   /// A group's record: (output, [start], x1, k1, ..., xN, kN).
   void appendRecord(const Instruction &i) {
     out_.groups.push_back(i.dst);
-    if (const uint32_t start = startOf(i); start != kNoStart)
+    if (const uint32_t start = memberStart(i); start != kNoStart)
       out_.groups.push_back(start);
     const uint32_t *pairs = termPairs(i, terms_);
     out_.groups.insert(out_.groups.end(), pairs, pairs + 2 * groupTerms(i));
@@ -291,6 +318,8 @@ private:
   std::vector<uint32_t> &terms_;
   const uint32_t hoistLimit_;
   const bool selectArms_;
+  std::vector<float> *const startPool_;
+  uint32_t zeroStart_ = kNoStart; ///< -0.0's operand once interned
   /// (select, then arm, else arm) by term count and comparison.
   std::vector<std::array<Instruction, 3>> arms_[kMaxGroupTerms][kOpcodeCount];
   Schedule out_;
@@ -318,8 +347,8 @@ std::vector<uint32_t> dependencyLevels(const Program &program) {
 }
 
 Schedule schedule(Translation &t, const std::vector<uint32_t> &level, uint32_t hoistLimit,
-                  bool selectArms) {
-  Scheduler s(t.terms, hoistLimit, selectArms);
+                  bool selectArms, bool startEveryGroup) {
+  Scheduler s(t.terms, hoistLimit, selectArms, startEveryGroup ? &t.constants : nullptr);
   const uint32_t count = static_cast<uint32_t>(level.size());
   const uint32_t maxLevel = count > 0 ? *std::max_element(level.begin(), level.end()) : 0;
   for (uint32_t l = 0; l <= maxLevel && count > 0; ++l) {

@@ -95,8 +95,9 @@ public:
   struct Chain {
     uint32_t start, firstTerm, termCount;
   };
-  /// A group of pure-affine expressions (op Group; the scalar code's G1..G4SC
-  /// name its terms, start and constant in the opcode): `records` records of
+  /// A group of pure-affine expressions (op Group; the scalar code's G1..G4C
+  /// name its terms and constant in the opcode, and its groups all have a
+  /// start, -0.0 for members without one): `records` records of
   /// groups_ from `firstRecord`, each (output, [start], x1, k1, ..., xN, kN)
   /// with N = `terms`, the start there when `hasStart`, and with `constant`
   /// every k and the start the constant's float bits, not an operand.

@@ -252,9 +252,10 @@ TEST(FastProgram, AffineExpressionsAreGroupedAndConstantsShared) {
   for (uint32_t e = 0; e < p.expressionCount(); ++e)
     stored += static_cast<uint32_t>(p.expression(e).constants.size());
   EXPECT_EQ(stored, 6u); // as stored, per expression: 4 + 1 + 1
-  // Frame: the plugs, the 5 distinct constants, and one temporary (the chain's
+  // Frame: the plugs, the 5 distinct constants, -0.0 (the muls' group's start:
+  // the scalar code's groups all have one), and one temporary (the chain's
   // inner madds hold it before they are merged; roots write their channels).
-  EXPECT_EQ(fast.frameSize(), p.plugCount() + 5u + 1u);
+  EXPECT_EQ(fast.frameSize(), p.plugCount() + 5u + 1u + 1u);
   checkRig(p, rng, "grouped");
 }
 
