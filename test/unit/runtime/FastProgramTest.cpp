@@ -198,7 +198,9 @@ TEST(FastProgram, RandomRigsAtEveryLevelMatchTheRecursiveVm) {
 TEST(FastProgram, EveryOperationOnSpecialValues) {
   // One expression per built-in and operator, on inputs that include NaN,
   // infinities and signed zeros: the vector forms of min, max, clamp, the
-  // comparisons and the selects must treat them as the scalar code does.
+  // comparisons and the selects must treat them as the scalar code does, and
+  // the scalar group of `.I[0] * .I[1]` (start-less, so given -0.0) must keep
+  // the products' bits, -0 and +0 included.
   const char *const kBodies[] = {
       ".I[0] + .I[1]", ".I[0] - .I[1]", ".I[0] * .I[1]", ".I[0] / .I[1]", "-.I[0]",
       ".I[0] % .I[1]", "min(.I[0], .I[1])", "max(.I[0], .I[1])", "clamp(.I[0], .I[1], .I[2])",
