@@ -198,7 +198,9 @@ TEST(FastProgram, RandomRigsAtEveryLevelMatchTheRecursiveVm) {
 TEST(FastProgram, EveryOperationOnSpecialValues) {
   // One expression per built-in and operator, on inputs that include NaN,
   // infinities and signed zeros: the vector forms of min, max, clamp, the
-  // comparisons and the selects must treat them as the scalar code does.
+  // comparisons and the selects must treat them as the scalar code does, and
+  // the scalar group of `.I[0] * .I[1]` (start-less, so given -0.0) must keep
+  // the products' bits, -0 and +0 included.
   const char *const kBodies[] = {
       ".I[0] + .I[1]", ".I[0] - .I[1]", ".I[0] * .I[1]", ".I[0] / .I[1]", "-.I[0]",
       ".I[0] % .I[1]", "min(.I[0], .I[1])", "max(.I[0], .I[1])", "clamp(.I[0], .I[1], .I[2])",
@@ -252,9 +254,10 @@ TEST(FastProgram, AffineExpressionsAreGroupedAndConstantsShared) {
   for (uint32_t e = 0; e < p.expressionCount(); ++e)
     stored += static_cast<uint32_t>(p.expression(e).constants.size());
   EXPECT_EQ(stored, 6u); // as stored, per expression: 4 + 1 + 1
-  // Frame: the plugs, the 5 distinct constants, and one temporary (the chain's
+  // Frame: the plugs, the 5 distinct constants, -0.0 (the muls' group's start:
+  // the scalar code's groups all have one), and one temporary (the chain's
   // inner madds hold it before they are merged; roots write their channels).
-  EXPECT_EQ(fast.frameSize(), p.plugCount() + 5u + 1u);
+  EXPECT_EQ(fast.frameSize(), p.plugCount() + 5u + 1u + 1u);
   checkRig(p, rng, "grouped");
 }
 
