@@ -41,16 +41,23 @@ inline float affine(const FastProgram::Chain &chain, const uint32_t *terms, cons
   return acc;
 }
 
-/// One record of a group, (output, start, x1, k1, ..., xN, kN); with
-/// `Constant` every k and the start are the constants' float bits.
+/// The value of (start, x1, k1, ..., xN, kN): ((start + x1*k1) + x2*k2)...,
+/// each step a madd; with `Constant` every k and the start are the constants'
+/// float bits, else frame slots.
 template <unsigned N, bool Constant>
-RIGC_ALWAYS_INLINE void affineRecord(const uint32_t *record, float *f) {
+RIGC_ALWAYS_INLINE float affineTerms(const uint32_t *start, const float *f) {
   auto coefficient = [f](uint32_t k) { return Constant ? std::bit_cast<float>(k) : f[k]; };
-  const uint32_t *term = record + 2;
-  float acc = sem::madd(f[term[0]], coefficient(term[1]), coefficient(record[1]));
+  const uint32_t *term = start + 1;
+  float acc = sem::madd(f[term[0]], coefficient(term[1]), coefficient(start[0]));
   for (unsigned i = 1; i < N; ++i)
     acc = sem::madd(f[term[2 * i]], coefficient(term[2 * i + 1]), acc);
-  f[record[0]] = acc;
+  return acc;
+}
+
+/// One record of a group: (output, start, x1, k1, ..., xN, kN).
+template <unsigned N, bool Constant>
+RIGC_ALWAYS_INLINE void affineRecord(const uint32_t *record, float *f) {
+  f[record[0]] = affineTerms<N, Constant>(record + 1, f);
 }
 
 /// `count` records of `Stride` words each, four per iteration (the loop's
@@ -103,11 +110,7 @@ template <unsigned N, float (*Compare)(float, float)>
 RIGC_ALWAYS_INLINE void armsRecord(const uint32_t *record, float *f) {
   constexpr unsigned kArm = 1 + 2 * N;
   const bool taken = sem::truthy(Compare(f[record[1]], f[record[2]]));
-  const uint32_t *arm = record + 3 + (taken ? 0 : kArm);
-  float acc = sem::madd(f[arm[1]], std::bit_cast<float>(arm[2]), std::bit_cast<float>(arm[0]));
-  for (unsigned i = 1; i < N; ++i)
-    acc = sem::madd(f[arm[1 + 2 * i]], std::bit_cast<float>(arm[2 + 2 * i]), acc);
-  f[record[0]] = acc;
+  f[record[0]] = affineTerms<N, true>(record + 3 + (taken ? 0 : kArm), f);
 }
 
 template <unsigned N, float (*Compare)(float, float)>
